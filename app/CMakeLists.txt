@@ -1,0 +1,14 @@
+# app/: command line, configuration, reports. Everything but main() is a library so tests can link it.
+add_library(teleopsim_app STATIC
+  atomic_file.cpp
+  cli.cpp
+  config.cpp
+  config_keys.cpp
+  config_schema.cpp
+  track_report.cpp)
+target_link_libraries(teleopsim_app
+  PUBLIC teleopsim_options teleopsim_physics teleopsim_control teleopsim_render
+         tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
+
+add_executable(teleopsim main.cpp)
+target_link_libraries(teleopsim PRIVATE teleopsim_app)

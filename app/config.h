@@ -1,0 +1,60 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/config_schema.h"
+
+namespace teleopsim::app {
+
+// A user error in a scenario file or a --set argument; the message is meant for the user.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The effective value of every schema key. Holds its own copy of the schema, so it stays valid
+// after the schema it was resolved from is gone.
+class Config {
+ public:
+  // Layers in order: schema defaults, then `file` (if given), then each "key=value" in `sets`.
+  // Throws ConfigError with a message naming the source ("FILE: line N:" or
+  // "--set key=value:"), the key and the allowed range or choices.
+  static Config Resolve(const ConfigSchema& schema,
+                        const std::optional<std::filesystem::path>& file,
+                        const std::vector<std::string>& sets);
+
+  // Getters throw std::logic_error on a key not in the schema or of another type: that is a
+  // programming error, not a user one.
+  bool GetBool(std::string_view key) const;
+  std::int64_t GetInt(std::string_view key) const;
+  double GetFloat(std::string_view key) const;
+  const std::string& GetString(std::string_view key) const;  // kString and kEnum
+  // Absolute and lexically normal; empty only when the key is unset (empty default, no override).
+  std::filesystem::path GetPath(std::string_view key) const;
+  const std::vector<double>& GetFloatList(std::string_view key) const;
+
+  // Every schema key, grouped in TOML tables by dotted prefix in schema order, each line with a
+  // trailing "# [unit] help" comment. Resolve() on this text yields an identical Config.
+  std::string ToToml() const;
+  // Writes ToToml() to dir/config.resolved.toml atomically.
+  void WriteResolved(const std::filesystem::path& dir) const;
+
+  bool operator==(const Config& other) const;  // same keys and values
+
+ private:
+  explicit Config(const ConfigSchema& schema);
+  const ConfigValue& Get(std::string_view key, ConfigType type, ConfigType alt_type) const;
+  void Set(const ConfigKey& key, ConfigValue value);
+
+  std::shared_ptr<const ConfigSchema> schema_;
+  std::vector<ConfigValue> values_;  // parallel to schema_->keys()
+};
+
+}  // namespace teleopsim::app

@@ -1,0 +1,70 @@
+#include "app/config_keys.h"
+
+#include <cstdlib>
+
+namespace teleopsim::app {
+
+std::filesystem::path AssetDir() {
+  if (const char* env = std::getenv("TELEOPSIM_ASSETS"); env != nullptr && *env != '\0') {
+    return std::filesystem::absolute(env).lexically_normal();
+  }
+  return std::filesystem::path(TELEOPSIM_ASSET_DIR).lexically_normal();
+}
+
+ConfigSchema BuildSchema() {
+  ConfigSchema schema;
+  const physics::SteerRateParams steer;
+  schema.Add({.name = "track.file",
+              .type = ConfigType::kPath,
+              .default_value = (AssetDir() / "tracks/paper.toml").string(),
+              .help = "track file (assets/tracks/*.toml)"});
+  schema.Add({.name = "track.sample_spacing_m",
+              .type = ConfigType::kFloat,
+              .default_value = 0.1,
+              .unit = "m",
+              .min = 0.005,
+              .max = 0.1,
+              .help = "largest distance between centreline samples"});
+  schema.Add({.name = "steer_rate.wheelbase_m",
+              .type = ConfigType::kFloat,
+              .default_value = steer.wheelbase_m,
+              .unit = "m",
+              .min = 0.0,
+              .max = 10.0,
+              .min_exclusive = true,
+              .help = "wheelbase L of the Ackermann steer-rate estimate"});
+  schema.Add({.name = "steer_rate.ratio",
+              .type = ConfigType::kFloat,
+              .default_value = steer.steer_ratio,
+              .min = 0.0,
+              .max = 100.0,
+              .min_exclusive = true,
+              .help = "steering-wheel angle per road-wheel angle"});
+  schema.Add({.name = "steer_rate.limit_dps",
+              .type = ConfigType::kFloat,
+              .default_value = steer.limit_dps,
+              .unit = "deg/s",
+              .min = 0.0,
+              .max = 3600.0,
+              .min_exclusive = true,
+              .help = "steering actuator rate limit at the steering wheel"});
+  schema.Add({.name = "steer_rate.speeds_kmh",
+              .type = ConfigType::kFloatList,
+              .default_value = std::vector<double>{14, 16, 18, 20, 22, 24, 26},
+              .unit = "km/h",
+              .min = 0.0,
+              .max = 200.0,
+              .min_exclusive = true,
+              .help = "speeds of the steer-rate requirement table"});
+  return schema;
+}
+
+physics::SteerRateParams SteerRateParamsFrom(const Config& config) {
+  physics::SteerRateParams p;
+  p.wheelbase_m = config.GetFloat("steer_rate.wheelbase_m");
+  p.steer_ratio = config.GetFloat("steer_rate.ratio");
+  p.limit_dps = config.GetFloat("steer_rate.limit_dps");
+  return p;
+}
+
+}  // namespace teleopsim::app

@@ -1,0 +1,16 @@
+# Tests mirror the source tree; every test binary is registered with ctest.
+include(GoogleTest)
+
+# teleopsim_add_test(<name> <source>... LIBS <targets>...)
+function(teleopsim_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE teleopsim_options ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    TELEOPSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TELEOPSIM_BINARY="$<TARGET_FILE:teleopsim>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+add_subdirectory(physics)
+add_subdirectory(app)

@@ -1,0 +1,5 @@
+teleopsim_add_test(app_test
+  config_test.cpp
+  track_command_test.cpp
+  LIBS teleopsim_app)
+add_dependencies(app_test teleopsim)

@@ -1,0 +1,150 @@
+// End to end: the `teleopsim track` and `teleopsim config` commands as a user runs them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kAssets = TELEOPSIM_ASSET_DIR;
+
+struct Result {
+  int exit_code;
+  std::string output;  // stdout and stderr
+};
+
+Result RunTeleopsim(const std::string& args) {
+  const std::string command = std::string(TELEOPSIM_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr)
+    output += buffer;
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string Slurp(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string FirstLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+fs::path FreshDir(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("track_cmd_" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
+  const fs::path out = FreshDir("report");
+  const Result r = RunTeleopsim("track --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f :
+       {"centerline.csv", "regions.csv", "steer_rate.csv", "track.json", "config.resolved.toml"}) {
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  }
+  std::istringstream centerline(Slurp(out / "centerline.csv"));
+  std::string line;
+  std::getline(centerline, line);
+  EXPECT_EQ(line, "s,x,y,heading,curvature,region,mu");
+  double prev_s = -1.0;
+  int rows = 0;
+  while (std::getline(centerline, line)) {
+    const double s = std::stod(line);
+    if (prev_s >= 0.0) {
+      EXPECT_LE(s - prev_s, 0.1 + 1e-4);
+    }
+    prev_s = s;
+    ++rows;
+  }
+  EXPECT_GE(rows, 4380);
+  EXPECT_EQ(FirstLine(out / "steer_rate.csv"), "s,region,speed_kmh,steer_rate_dps");
+  EXPECT_EQ(FirstLine(out / "regions.csv"), "region,s_start,s_end");
+
+  const auto json = nlohmann::json::parse(Slurp(out / "track.json"));
+  EXPECT_NEAR(json["length_m"].get<double>(), 438.0, 0.5);
+  ASSERT_EQ(json["regions"].size(), 8u);
+  for (const auto& region : json["regions"]) {
+    const std::string name = region["name"];
+    for (const auto& v : region["max_steer_rate"]) {
+      const double kmh = v["speed_kmh"];
+      const bool expect_over = (name == "C" || name == "H") && kmh >= 24.0;
+      EXPECT_EQ(v["over_limit"].get<bool>(), expect_over) << name << " at " << kmh;
+    }
+  }
+
+  // the resolved configuration repeats the run exactly
+  const fs::path again = FreshDir("again");
+  const Result r2 = RunTeleopsim("track --config " + (out / "config.resolved.toml").string() +
+                                 " --out " + again.string());
+  ASSERT_EQ(r2.exit_code, 0) << r2.output;
+  for (const char* f : {"centerline.csv", "steer_rate.csv", "track.json", "config.resolved.toml"}) {
+    EXPECT_EQ(Slurp(out / f), Slurp(again / f)) << f;
+  }
+}
+
+TEST(TrackCommand, OverridesReachTheReport) {
+  const fs::path out = FreshDir("override");
+  const Result r = RunTeleopsim(
+      "track --set steer_rate.speeds_kmh=10,30 --set steer_rate.limit_dps=500 "
+      "--track " +
+      (kAssets / "tracks/figure8.toml").string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto json = nlohmann::json::parse(Slurp(out / "track.json"));
+  EXPECT_EQ(json["name"], "figure8");
+  EXPECT_EQ(json["speeds_kmh"], nlohmann::json::array({10.0, 30.0}));
+  EXPECT_DOUBLE_EQ(json["steer_rate_limit_dps"].get<double>(), 500.0);
+}
+
+TEST(TrackCommand, BadInputFailsBeforeWritingAnything) {
+  struct Case {
+    std::string args;
+    std::string expected;
+  };
+  const fs::path bad_track = fs::path(testing::TempDir()) / "bad_track.toml";
+  std::ofstream(bad_track) << "name = \"x\"\nwidth_m = -1.0\nregions = [\"A\"]\n";
+  for (const Case& c : std::vector<Case>{
+           {"--set steer_rate.ratio=-3", "steer_rate.ratio"},
+           {"--set steer_rate.ratio=abc", "steer_rate.ratio"},
+           {"--set track.nosuchkey=1", "track.nosuchkey"},
+           {"--set track.sample_spacing_m=0.5", "track.sample_spacing_m"},
+           {"--track " + bad_track.string(), bad_track.string() + ": key 'width_m'"},
+           {"--track /nonexistent.toml", "/nonexistent.toml"},
+       }) {
+    const fs::path out = FreshDir("bad");
+    const Result r = RunTeleopsim("track " + c.args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out)) << c.args << ": wrote output despite the error";
+  }
+  EXPECT_EQ(RunTeleopsim("track").exit_code, 2) << "--out is required";
+  EXPECT_NE(RunTeleopsim("nosuchcommand").exit_code, 0);
+}
+
+TEST(ConfigCommand, ListsEveryKeyWithUnitAndRange) {
+  const Result r = RunTeleopsim("config --list");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* key : {"track.file", "track.sample_spacing_m", "steer_rate.wheelbase_m",
+                          "steer_rate.ratio", "steer_rate.limit_dps", "steer_rate.speeds_kmh"}) {
+    EXPECT_NE(r.output.find(key), std::string::npos) << key;
+  }
+  EXPECT_NE(r.output.find("deg/s"), std::string::npos);
+  const Result resolved = RunTeleopsim("config --set steer_rate.ratio=15");
+  ASSERT_EQ(resolved.exit_code, 0) << resolved.output;
+  EXPECT_NE(resolved.output.find("ratio = 15.0"), std::string::npos) << resolved.output;
+}
+
+}  // namespace

@@ -1,0 +1,6 @@
+teleopsim_add_test(physics_track_test
+  steer_rate_test.cpp
+  track_def_test.cpp
+  track_geometry_test.cpp
+  track_projection_test.cpp
+  LIBS teleopsim_physics)
