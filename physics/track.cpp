@@ -8,8 +8,11 @@
 namespace teleopsim::physics {
 namespace {
 
-constexpr double kGridCell = 2.0;  // m; ~20 samples per cell at the default spacing
-constexpr int kNewtonIterations = 3;
+constexpr double kGridCell = 2.0;       // m; ~20 samples per cell at the default spacing
+constexpr double kLookupBucket = 0.05;  // m; arc-length buckets of the sample index
+constexpr int kNewtonIterations = 4;
+constexpr double kNewtonFinalStep = 1e-6;  // m; the next step would be ~1e-13 m
+constexpr double kSeriesMaxDelta = 0.25;  // rad; the 8th-order series errs < 1e-10 below it
 
 // 4-point Gauss-Legendre nodes and weights on [0, 1]: exact for the heading polynomial's
 // cos/sin over a 0.1 m step to ~1e-16 m.
@@ -18,24 +21,42 @@ constexpr std::array<double, 4> kGaussNode = {0.0694318442029737, 0.330009478207
 constexpr std::array<double, 4> kGaussWeight = {0.1739274225687269, 0.3260725774312731,
                                                 0.3260725774312731, 0.1739274225687269};
 
+// Direction at heading h0 + delta from the unit tangent (cos h0, sin h0). Over one sample step
+// delta is small, so a short series replaces the trigonometric calls (the hot path of every
+// projection); larger turns fall back to cos/sin.
+Eigen::Vector2d Rotate(const Eigen::Vector2d& tangent, double heading, double delta) {
+  if (std::abs(delta) > kSeriesMaxDelta) {
+    return {std::cos(heading + delta), std::sin(heading + delta)};
+  }
+  const double d2 = delta * delta;
+  // Horner form with reciprocal constants: divisions would dominate the cost
+  constexpr double k2 = 1.0 / 2.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0, k56 = 1.0 / 56.0;
+  constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0;
+  const double c = 1.0 - d2 * k2 * (1.0 - d2 * k12 * (1.0 - d2 * k30 * (1.0 - d2 * k56)));
+  const double sn = delta * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
+  return {tangent.x() * c - tangent.y() * sn, tangent.y() * c + tangent.x() * sn};
+}
+
 // Advances a centreline point by du along its own clothoid (constant sharpness).
 CenterlinePoint Advance(const CenterlinePoint& from, double du) {
   Eigen::Vector2d dp = Eigen::Vector2d::Zero();
   for (std::size_t k = 0; k < kGaussNode.size(); ++k) {
     const double u = kGaussNode[k] * du;
-    const double h = from.heading + from.curvature * u + 0.5 * from.sharpness * u * u;
-    dp += kGaussWeight[k] * Eigen::Vector2d(std::cos(h), std::sin(h));
+    const double delta = from.curvature * u + 0.5 * from.sharpness * u * u;
+    dp += kGaussWeight[k] * Rotate(from.tangent_W, from.heading, delta);
   }
+  const double delta = from.curvature * du + 0.5 * from.sharpness * du * du;
   CenterlinePoint to = from;
   to.s = from.s + du;
   to.p_W = from.p_W + du * dp;
-  to.heading = from.heading + from.curvature * du + 0.5 * from.sharpness * du * du;
+  to.tangent_W = Rotate(from.tangent_W, from.heading, delta);
+  to.heading = from.heading + delta;
   to.curvature = from.curvature + from.sharpness * du;
   return to;
 }
 
-Eigen::Vector2d LeftNormal(double heading) {
-  return {-std::sin(heading), std::cos(heading)};
+Eigen::Vector2d LeftOf(const Eigen::Vector2d& tangent) {
+  return {-tangent.y(), tangent.x()};
 }
 
 }  // namespace
@@ -51,6 +72,7 @@ Track::Track(TrackDef def, double max_spacing_m) : def_(std::move(def)) {
   CenterlinePoint cursor;
   cursor.p_W = {def_.start_x_m, def_.start_y_m};
   cursor.heading = def_.start_heading_rad;
+  cursor.tangent_W = {std::cos(cursor.heading), std::sin(cursor.heading)};
 
   // lay out the segments: every boundary is a sample, the spacing within a segment is uniform
   for (std::size_t i = 0; i < def_.segments.size(); ++i) {
@@ -58,17 +80,18 @@ Track::Track(TrackDef def, double max_spacing_m) : def_(std::move(def)) {
     const int n = std::max(1, static_cast<int>(std::ceil(seg.length_m / max_spacing_m - 1e-9)));
     const double h = seg.length_m / n;
     segment_s_.push_back(cursor.s);
-    segment_first_sample_.push_back(static_cast<int>(samples_.size()));
     cursor.curvature = seg.curvature_start;
     cursor.sharpness = (seg.curvature_end - seg.curvature_start) / seg.length_m;
     const double s0 = cursor.s;
     const CenterlinePoint start = cursor;
     for (int k = 0; k < n; ++k) {
       samples_.push_back(cursor);
+      sample_segment_.push_back(static_cast<int>(i));
       cursor = Advance(cursor, h);
-      // pin arc length and curvature to the segment's closed form to avoid drift
+      // pin arc length, curvature and tangent to their closed forms to avoid drift
       cursor.s = s0 + (k + 1) * h;
       cursor.curvature = start.curvature + start.sharpness * (k + 1) * h;
+      cursor.tangent_W = {std::cos(cursor.heading), std::sin(cursor.heading)};
     }
     cursor.s = s0 + seg.length_m;
     cursor.curvature = seg.curvature_end;
@@ -77,6 +100,13 @@ Track::Track(TrackDef def, double max_spacing_m) : def_(std::move(def)) {
   segment_s_.push_back(length_);
   cursor.sharpness = 0.0;
   samples_.push_back(cursor);
+  sample_segment_.push_back(static_cast<int>(def_.segments.size()) - 1);
+  sample_lookup_.resize(static_cast<std::size_t>(length_ / kLookupBucket) + 1);
+  for (std::size_t k = 0, i = 0; k < sample_lookup_.size(); ++k) {
+    while (i + 1 < samples_.size() && samples_[i + 1].s <= static_cast<double>(k) * kLookupBucket)
+      ++i;
+    sample_lookup_[k] = static_cast<int>(i);
+  }
 
   // regions, in order, each a run of segments
   for (std::size_t i = 0; i < def_.segments.size(); ++i) {
@@ -94,12 +124,12 @@ Track::Track(TrackDef def, double max_spacing_m) : def_(std::move(def)) {
     if (seg.gust) {
       TrackGust g{*seg.gust, segment_s_[i] + seg.gust->center_m, {}};
       // blowing from the left means toward the road's right
-      g.direction_W = -seg.gust->from_side * LeftNormal(At(g.center_s).heading);
+      g.direction_W = -seg.gust->from_side * LeftOf(At(g.center_s).tangent_W);
       gusts_.push_back(g);
     }
     for (const ConeDef& c : seg.cones) {
       const CenterlinePoint at = At(segment_s_[i] + c.s_m);
-      cones_.push_back({at.s, c.offset_m, at.p_W + c.offset_m * LeftNormal(at.heading)});
+      cones_.push_back({at.s, c.offset_m, at.p_W + c.offset_m * LeftOf(at.tangent_W)});
     }
   }
 
@@ -115,21 +145,19 @@ Track Track::Load(const std::filesystem::path& file, double max_spacing_m) {
 }
 
 int Track::SegmentAt(double s) const {
-  // segment_s_ has one more entry than there are segments: the end of the track
-  const auto it = std::upper_bound(segment_s_.begin(), segment_s_.end() - 1, s);
-  return std::clamp(static_cast<int>(it - segment_s_.begin()) - 1, 0,
-                    static_cast<int>(def_.segments.size()) - 1);
+  return sample_segment_[SampleIndexAt(s)];
 }
 
 int Track::SampleIndexAt(double s) const {
-  const int seg = SegmentAt(s);
-  const int first = segment_first_sample_[seg];
-  const int last = seg + 1 < static_cast<int>(segment_first_sample_.size())
-                       ? segment_first_sample_[seg + 1] - 1
-                       : static_cast<int>(samples_.size()) - 2;
-  const double h = samples_[first + 1].s - samples_[first].s;
-  const int k = static_cast<int>(std::floor((s - segment_s_[seg]) / h));
-  return std::clamp(first + k, first, last);
+  s = std::clamp(s, 0.0, length_);
+  const auto bucket =
+      std::min(static_cast<std::size_t>(s / kLookupBucket), sample_lookup_.size() - 1);
+  int i = sample_lookup_[bucket];
+  // the last sample is the end point: a query at the end uses the step before it
+  const int last = static_cast<int>(samples_.size()) - 2;
+  while (i < last && samples_[i + 1].s <= s)
+    ++i;
+  return i;
 }
 
 CenterlinePoint Track::At(double s) const {
@@ -160,23 +188,27 @@ TrackProjection Track::Refine(const Eigen::Vector2d& p_W, double heading, int ch
   double t = 0.0;
   PointSegmentDistanceSquared(p_W, samples_[chord].p_W, samples_[chord + 1].p_W, &t);
   double s = samples_[chord].s + t * (samples_[chord + 1].s - samples_[chord].s);
-  // Newton on the exact curve: the residual is the along-track component of the offset
+  // Newton on the exact curve: the residual is the along-track component of the offset. Once a
+  // step is below kNewtonFinalStep the last one is taken without re-evaluating the curve: the
+  // lateral offset is stationary in s there and the heading moves by curvature * step.
   CenterlinePoint c = At(s);
+  double last_step = 0.0;
   for (int i = 0; i < kNewtonIterations; ++i) {
     const Eigen::Vector2d e = p_W - c.p_W;
-    const Eigen::Vector2d tangent(std::cos(c.heading), std::sin(c.heading));
-    const double denom = std::max(0.1, 1.0 - c.curvature * e.dot(LeftNormal(c.heading)));
-    const double step = e.dot(tangent) / denom;
-    s = std::clamp(s + step, 0.0, length_);
-    c = At(s);
-    if (std::abs(step) < 1e-12)
+    const double denom = std::max(0.1, 1.0 - c.curvature * e.dot(LeftOf(c.tangent_W)));
+    const double step = std::clamp(s + e.dot(c.tangent_W) / denom, 0.0, length_) - s;
+    if (std::abs(step) < kNewtonFinalStep) {
+      last_step = step;
       break;
+    }
+    s += step;
+    c = At(s);
   }
   TrackProjection out;
-  out.s = s;
-  out.lateral_m = (p_W - c.p_W).dot(LeftNormal(c.heading));
-  out.heading_error = WrapAngle(heading - c.heading);
-  out.segment = SegmentAt(s);
+  out.s = s + last_step;
+  out.lateral_m = (p_W - c.p_W).dot(LeftOf(c.tangent_W));
+  out.heading_error = WrapAngle(heading - (c.heading + c.curvature * last_step));
+  out.segment = SegmentAt(out.s);
   return out;
 }
 

@@ -13,10 +13,11 @@ namespace teleopsim::physics {
 // The centreline at one arc length, in the world frame W.
 struct CenterlinePoint {
   double s = 0.0;
-  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  // position, m
-  double heading = 0.0;                           // rad, unwrapped along the track
-  double curvature = 0.0;                         // 1/m, left positive
-  double sharpness = 0.0;                         // d(curvature)/ds, 1/m^2
+  Eigen::Vector2d p_W = Eigen::Vector2d::Zero();         // position, m
+  double heading = 0.0;                                  // rad, unwrapped along the track
+  Eigen::Vector2d tangent_W = Eigen::Vector2d::UnitX();  // unit tangent (cos, sin of heading)
+  double curvature = 0.0;                                // 1/m, left positive
+  double sharpness = 0.0;                                // d(curvature)/ds, 1/m^2
 };
 
 // A world point expressed in track coordinates.
@@ -85,9 +86,10 @@ class Track {
 
   TrackDef def_;
   double length_ = 0.0;
-  std::vector<double> segment_s_;          // start arc length of each segment (+ the end)
-  std::vector<int> segment_first_sample_;  // index of each segment's first sample
+  std::vector<double> segment_s_;  // start arc length of each segment (+ the end)
   std::vector<CenterlinePoint> samples_;
+  std::vector<int> sample_segment_;  // segment of each sample
+  std::vector<int> sample_lookup_;   // last sample at or before each kLookupBucket of s
   std::vector<TrackRegion> regions_;
   std::vector<int> segment_region_;
   std::vector<TrackGust> gusts_;

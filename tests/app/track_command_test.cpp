@@ -12,12 +12,12 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kAssets = TELEOPSIM_ASSET_DIR;
 
-struct Result {
+struct RunResult {
   int exit_code;
   std::string output;  // stdout and stderr
 };
 
-Result RunTeleopsim(const std::string& args) {
+RunResult RunTeleopsim(const std::string& args) {
   const std::string command = std::string(TELEOPSIM_BINARY) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
@@ -50,7 +50,7 @@ fs::path FreshDir(const std::string& name) {
 
 TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
   const fs::path out = FreshDir("report");
-  const Result r = RunTeleopsim("track --out " + out.string());
+  const RunResult r = RunTeleopsim("track --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f :
        {"centerline.csv", "regions.csv", "steer_rate.csv", "track.json", "config.resolved.toml"}) {
@@ -88,7 +88,7 @@ TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
 
   // the resolved configuration repeats the run exactly
   const fs::path again = FreshDir("again");
-  const Result r2 = RunTeleopsim("track --config " + (out / "config.resolved.toml").string() +
+  const RunResult r2 = RunTeleopsim("track --config " + (out / "config.resolved.toml").string() +
                                  " --out " + again.string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   for (const char* f : {"centerline.csv", "steer_rate.csv", "track.json", "config.resolved.toml"}) {
@@ -98,7 +98,7 @@ TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
 
 TEST(TrackCommand, OverridesReachTheReport) {
   const fs::path out = FreshDir("override");
-  const Result r = RunTeleopsim(
+  const RunResult r = RunTeleopsim(
       "track --set steer_rate.speeds_kmh=10,30 --set steer_rate.limit_dps=500 "
       "--track " +
       (kAssets / "tracks/figure8.toml").string() + " --out " + out.string());
@@ -125,7 +125,7 @@ TEST(TrackCommand, BadInputFailsBeforeWritingAnything) {
            {"--track /nonexistent.toml", "/nonexistent.toml"},
        }) {
     const fs::path out = FreshDir("bad");
-    const Result r = RunTeleopsim("track " + c.args + " --out " + out.string());
+    const RunResult r = RunTeleopsim("track " + c.args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 1) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_FALSE(fs::exists(out)) << c.args << ": wrote output despite the error";
@@ -134,15 +134,30 @@ TEST(TrackCommand, BadInputFailsBeforeWritingAnything) {
   EXPECT_NE(RunTeleopsim("nosuchcommand").exit_code, 0);
 }
 
+TEST(ConfigCommand, EveryShippedScenarioResolves) {
+  int scenarios = 0;
+  for (const auto& entry : fs::directory_iterator(kAssets / "scenarios")) {
+    const RunResult r = RunTeleopsim("config --config " + entry.path().string());
+    EXPECT_EQ(r.exit_code, 0) << entry.path() << "\n" << r.output;
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 2);
+  const fs::path out = FreshDir("scenario");
+  const RunResult r = RunTeleopsim("track --config " + (kAssets / "scenarios/figure8.toml").string() +
+                                   " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(out / "track.json"))["name"], "figure8");
+}
+
 TEST(ConfigCommand, ListsEveryKeyWithUnitAndRange) {
-  const Result r = RunTeleopsim("config --list");
+  const RunResult r = RunTeleopsim("config --list");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* key : {"track.file", "track.sample_spacing_m", "steer_rate.wheelbase_m",
                           "steer_rate.ratio", "steer_rate.limit_dps", "steer_rate.speeds_kmh"}) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
   }
   EXPECT_NE(r.output.find("deg/s"), std::string::npos);
-  const Result resolved = RunTeleopsim("config --set steer_rate.ratio=15");
+  const RunResult resolved = RunTeleopsim("config --set steer_rate.ratio=15");
   ASSERT_EQ(resolved.exit_code, 0) << resolved.output;
   EXPECT_NE(resolved.output.find("ratio = 15.0"), std::string::npos) << resolved.output;
 }
