@@ -5,7 +5,11 @@ add_library(teleopsim_app STATIC
   config.cpp
   config_keys.cpp
   config_schema.cpp
-  track_report.cpp)
+  maneuver.cpp
+  maneuver_keys.cpp
+  config_text.cpp
+  track_report.cpp
+  vehicle_keys.cpp)
 target_link_libraries(teleopsim_app
   PUBLIC teleopsim_options teleopsim_physics teleopsim_control teleopsim_render
          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)

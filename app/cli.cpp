@@ -7,9 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "app/atomic_file.h"
 #include "app/config.h"
 #include "app/config_keys.h"
+#include "app/maneuver.h"
+#include "app/maneuver_keys.h"
 #include "app/track_report.h"
+#include "app/vehicle_keys.h"
 #include "physics/track.h"
 
 namespace teleopsim::app {
@@ -32,7 +36,7 @@ struct ConfigOptions {
     std::optional<std::filesystem::path> file;
     if (!config_file.empty())
       file = config_file;
-    return Config::Resolve(schema, file, sets);
+    return ResolveWithVehicle(schema, file, sets);
   }
 };
 
@@ -54,6 +58,24 @@ int RunTrack(const ConfigOptions& options, const std::string& track_file,
   std::printf(
       "wrote %s/{centerline.csv,regions.csv,steer_rate.csv,track.json,config.resolved.toml}\n",
       out.string().c_str());
+  return 0;
+}
+
+int RunManeuverCommand(const ConfigOptions& options, const std::string& name,
+                       const std::string& vehicle_file, const std::filesystem::path& out) {
+  const ConfigSchema schema = BuildSchema();
+  ConfigOptions effective = options;
+  if (!vehicle_file.empty())
+    effective.sets.insert(effective.sets.begin(), "vehicle.file=" + vehicle_file);
+  const Config config = effective.Resolve(schema);
+  const physics::VehicleParams vehicle = VehicleParamsFrom(config);
+  const ManeuverOutput result = RunManeuver(name, vehicle, ManeuverSettingsFrom(config));
+  WriteFileAtomic(out / "timeseries.csv", result.timeseries_csv);
+  WriteFileAtomic(out / "summary.json", result.summary.dump(2) + "\n");
+  config.WriteResolved(out);
+  std::printf("%s\n", result.summary["result"].dump(2).c_str());
+  std::printf("wrote %s/{timeseries.csv,summary.json,config.resolved.toml}\n",
+              out.string().c_str());
   return 0;
 }
 
@@ -83,6 +105,18 @@ int RunCli(int argc, char** argv) {
   track->add_option("--track", track_file, "track file (same as --set track.file=FILE)");
   track->add_option("--out", track_out, "output directory")->required();
 
+  ConfigOptions maneuver_options;
+  std::string maneuver_name;
+  std::string vehicle_file;
+  std::filesystem::path maneuver_out;
+  CLI::App* maneuver = app.add_subcommand("maneuver", "run a vehicle validation maneuver");
+  maneuver->add_option("name", maneuver_name, "maneuver")
+      ->required()
+      ->check(CLI::IsMember(ManeuverNames()));
+  maneuver_options.AddTo(*maneuver);
+  maneuver->add_option("--vehicle", vehicle_file, "vehicle file (same as --set vehicle.file=FILE)");
+  maneuver->add_option("--out", maneuver_out, "output directory")->required();
+
   ConfigOptions config_options;
   bool list = false;
   CLI::App* config = app.add_subcommand(
@@ -101,6 +135,9 @@ int RunCli(int argc, char** argv) {
       return RunTrack(track_options, track_file, track_out);
     if (*config)
       return RunConfig(config_options, list);
+    if (*maneuver) {
+      return RunManeuverCommand(maneuver_options, maneuver_name, vehicle_file, maneuver_out);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "teleopsim: error: %s\n", e.what());
     return 1;

@@ -3,27 +3,24 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
-#include <charconv>
-#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "app/atomic_file.h"
+#include "app/config_text.h"
 
 namespace teleopsim::app {
 namespace {
 
 namespace fs = std::filesystem;
+using config_text::Trim;
 
 constexpr std::string_view kResolvedFileName = "config.resolved.toml";
 // Comments in ToToml() line up at this column unless a line is longer.
 constexpr std::size_t kMaxCommentColumn = 40;
-// 2^63: doubles at or beyond it do not fit in an int64.
-constexpr double kInt64Limit = 9223372036854775808.0;
 
 struct Assignment {
   const ConfigKey* key;
@@ -32,15 +29,6 @@ struct Assignment {
 
 std::string Quote(std::string_view text) {
   return FormatTomlValue(std::string(text));
-}
-
-std::string_view Trim(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string_view::npos) {
-    return {};
-  }
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
 }
 
 // What a value of this key must look like, for type errors.
@@ -95,8 +83,21 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
   return d[a.size()][b.size()];
 }
 
-std::string UnknownKeyMessage(const ConfigSchema& schema, std::string_view name) {
+// `layer_prefix`: the table the keys of the file being read are relative to ("" if absolute).
+std::string UnknownKeyMessage(const ConfigSchema& schema, std::string_view name,
+                              std::string_view layer_prefix = {}) {
   std::string message = "unknown key '" + std::string(name) + "'";
+  // An absolute name (e.g. copied from a resolved file) in a file whose keys are relative.
+  if (!layer_prefix.empty() && name.size() > layer_prefix.size() + 1) {
+    const std::string_view relative = name.substr(layer_prefix.size() + 1);
+    if (schema.Find(relative) != nullptr) {
+      const std::string table(layer_prefix);
+      const bool inside = relative.substr(0, table.size() + 1) == table + ".";
+      return message + " (keys in this file are relative to '" + table + "'" +
+             (inside ? ": write '" + std::string(relative.substr(table.size() + 1)) + "')"
+                     : "; set '" + std::string(relative) + "' in the scenario file or with --set)");
+    }
+  }
   const ConfigKey* best = nullptr;
   std::size_t best_distance = 0;
   for (const auto& key : schema.keys()) {
@@ -124,14 +125,6 @@ const ConfigKey* FirstKeyInTable(const ConfigSchema& schema, std::string_view na
     }
   }
   return nullptr;
-}
-
-std::string AbsolutePath(std::string_view text, const fs::path& base_dir) {
-  if (text.empty()) {
-    return {};
-  }
-  const fs::path path(text);
-  return (path.is_absolute() ? path : base_dir / path).lexically_normal().string();
 }
 
 // ---- TOML file layer ----
@@ -197,9 +190,8 @@ std::optional<ConfigValue> FromToml(const ConfigKey& key, const toml::node& node
       }
       // 1e3 or 2.0 are integral, so accept them for an integer key.
       if (const auto* f = node.as_floating_point()) {
-        const double v = f->get();
-        if (std::trunc(v) == v && v >= -kInt64Limit && v < kInt64Limit) {
-          return static_cast<std::int64_t>(v);
+        if (const auto i = config_text::ExactInt64(f->get())) {
+          return *i;
         }
       }
       break;
@@ -216,7 +208,7 @@ std::optional<ConfigValue> FromToml(const ConfigKey& key, const toml::node& node
       break;
     case ConfigType::kPath:
       if (const auto* s = node.as_string()) {
-        return AbsolutePath(s->get(), base_dir);
+        return config_text::AbsolutePath(s->get(), base_dir);
       }
       break;
     case ConfigType::kFloatList:
@@ -257,14 +249,18 @@ std::vector<std::pair<std::string, const toml::node*>> SortedEntries(const toml:
   return entries;
 }
 
-// Flattens nested tables and dotted keys into dotted names of schema keys.
+// Flattens nested tables and dotted keys into dotted names of schema keys; `prefix` is the name of
+// `table`, `layer_prefix` the one of the file's root table.
 void CollectEntries(const ConfigSchema& schema, const toml::table& table, const std::string& prefix,
-                    const fs::path& file, std::vector<FileEntry>& out) {
+                    const std::string& layer_prefix, const fs::path& file,
+                    std::vector<FileEntry>& out) {
+  auto unknown = [&](const toml::node& node, std::string_view name) {
+    return ConfigError(FilePrefix(file, node) + UnknownKeyMessage(schema, name, layer_prefix));
+  };
   for (const auto& [segment, node] : SortedEntries(table)) {
     // A quoted key like "track.file" is one segment, not the dotted schema name.
     if (segment.find('.') != std::string::npos) {
-      const std::string quoted = prefix.empty() ? Quote(segment) : prefix + "." + Quote(segment);
-      throw ConfigError(FilePrefix(file, *node) + UnknownKeyMessage(schema, quoted));
+      throw unknown(*node, prefix.empty() ? Quote(segment) : prefix + "." + Quote(segment));
     }
     const std::string name = prefix.empty() ? segment : prefix + "." + segment;
     if (schema.Find(name) != nullptr) {
@@ -274,19 +270,24 @@ void CollectEntries(const ConfigSchema& schema, const toml::table& table, const 
     const ConfigKey* inside = FirstKeyInTable(schema, name);
     if (const auto* sub = node->as_table()) {
       if (inside == nullptr && sub->empty()) {
-        throw ConfigError(FilePrefix(file, *node) + UnknownKeyMessage(schema, name));
+        throw unknown(*node, name);
       }
-      CollectEntries(schema, *sub, name, file, out);
+      CollectEntries(schema, *sub, name, layer_prefix, file, out);
     } else if (inside != nullptr) {
       throw ConfigError(FilePrefix(file, *node) + "'" + name + "' is a table of keys (e.g. '" +
                         inside->name + "'), got " + DescribeNode(*node));
     } else {
-      throw ConfigError(FilePrefix(file, *node) + UnknownKeyMessage(schema, name));
+      throw unknown(*node, name);
     }
   }
 }
 
-std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const fs::path& file) {
+std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const ConfigLayer& layer) {
+  if (!layer.prefix.empty() && FirstKeyInTable(schema, layer.prefix) == nullptr) {
+    throw std::logic_error("Config: layer prefix '" + layer.prefix +
+                           "' is not a table of schema keys");
+  }
+  const fs::path& file = layer.file;
   if (fs::is_directory(file)) {
     throw ConfigError(file.string() + ": cannot read config file: is a directory");
   }
@@ -306,13 +307,18 @@ std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const fs::path
                       ": TOML syntax error: " + std::string(e.description()));
   }
   std::vector<FileEntry> entries;
-  CollectEntries(schema, root, "", file, entries);
+  CollectEntries(schema, root, layer.prefix, layer.prefix, file, entries);
 
   const fs::path base_dir = fs::absolute(file).parent_path();
   std::vector<Assignment> assignments;
   for (const auto& entry : entries) {
     const ConfigKey& key = *schema.Find(entry.name);
     const std::string where = FilePrefix(file, *entry.node) + "key '" + key.name + "' ";
+    // The file was found through this key, so setting it here could only contradict that.
+    if (!layer.prefix.empty() && key.name == layer.prefix + ".file") {
+      throw ConfigError(where + "cannot be set in the file it selects; set it in the scenario " +
+                        "file or with --set");
+    }
     std::string got;
     auto value = FromToml(key, *entry.node, base_dir, got);
     if (!value) {
@@ -327,97 +333,6 @@ std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const fs::path
 }
 
 // ---- --set layer ----
-
-// from_chars rejects a leading '+', which users write naturally.
-std::string_view StripPlus(std::string_view text) {
-  if (text.size() > 1 && text.front() == '+' && text[1] != '-' && text[1] != '+') {
-    text.remove_prefix(1);
-  }
-  return text;
-}
-
-std::optional<double> ParseDouble(std::string_view text) {
-  text = StripPlus(Trim(text));
-  double value = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() ||
-      !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-std::optional<std::int64_t> ParseInt(std::string_view text) {
-  const std::string_view digits = StripPlus(Trim(text));
-  std::int64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (!digits.empty() && ec == std::errc() && ptr == digits.data() + digits.size()) {
-    return value;
-  }
-  // 1e3 or 2.0 are integral, so accept them for an integer key.
-  const auto number = ParseDouble(text);
-  if (number && std::trunc(*number) == *number && *number >= -kInt64Limit &&
-      *number < kInt64Limit) {
-    return static_cast<std::int64_t>(*number);
-  }
-  return std::nullopt;
-}
-
-std::optional<bool> ParseBool(std::string_view text) {
-  std::string lower(Trim(text));
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower == "true" || lower == "1" || lower == "yes" || lower == "on") {
-    return true;
-  }
-  if (lower == "false" || lower == "0" || lower == "no" || lower == "off") {
-    return false;
-  }
-  return std::nullopt;
-}
-
-// "14,16,18" or "[14, 16, 18]"; "" and "[]" are the empty list.
-std::optional<std::vector<double>> ParseList(std::string_view text) {
-  text = Trim(text);
-  if (text.size() >= 2 && text.front() == '[' && text.back() == ']') {
-    text = Trim(text.substr(1, text.size() - 2));
-  }
-  std::vector<double> list;
-  if (text.empty()) {
-    return list;
-  }
-  while (true) {
-    const auto comma = text.find(',');
-    const auto element = ParseDouble(text.substr(0, comma));
-    if (!element) {
-      return std::nullopt;
-    }
-    list.push_back(*element);
-    if (comma == std::string_view::npos) {
-      return list;
-    }
-    text.remove_prefix(comma + 1);
-  }
-}
-
-std::optional<ConfigValue> FromText(const ConfigKey& key, std::string_view text) {
-  switch (key.type) {
-    case ConfigType::kBool:
-      return ParseBool(text);
-    case ConfigType::kInt:
-      return ParseInt(text);
-    case ConfigType::kFloat:
-      return ParseDouble(text);
-    case ConfigType::kFloatList:
-      return ParseList(text);
-    case ConfigType::kString:
-    case ConfigType::kEnum:
-      return std::string(text);
-    case ConfigType::kPath:
-      return AbsolutePath(text, fs::current_path());
-  }
-  return std::nullopt;
-}
 
 Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
   const std::string where = "--set " + arg + ": ";
@@ -438,7 +353,7 @@ Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
     throw ConfigError(where + UnknownKeyMessage(schema, name));
   }
   const std::string_view text = std::string_view(arg).substr(eq + 1);
-  auto value = FromText(*key, text);
+  auto value = config_text::ParseValue(*key, text);
   if (!value) {
     throw ConfigError(where + "key '" + name + "' expects " + Expectation(*key) + ", got " +
                       Quote(text));
@@ -460,11 +375,20 @@ Config::Config(const ConfigSchema& schema) : schema_(std::make_shared<const Conf
 
 Config Config::Resolve(const ConfigSchema& schema, const std::optional<fs::path>& file,
                        const std::vector<std::string>& sets) {
+  std::vector<ConfigLayer> layers;
+  if (file) {
+    layers.push_back({*file, ""});
+  }
+  return Resolve(schema, layers, sets);
+}
+
+Config Config::Resolve(const ConfigSchema& schema, const std::vector<ConfigLayer>& layers,
+                       const std::vector<std::string>& sets) {
   Config config(schema);
   // Parse against the copy so assignment key pointers index into config.schema_.
   const ConfigSchema& own = *config.schema_;
-  if (file) {
-    for (auto& assignment : ReadFileLayer(own, *file)) {
+  for (const auto& layer : layers) {
+    for (auto& assignment : ReadFileLayer(own, layer)) {
       config.Set(*assignment.key, std::move(assignment.value));
     }
   }

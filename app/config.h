@@ -19,6 +19,14 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One configuration file. Its keys are relative to the table `prefix` ("" = absolute names), so a
+// vehicle file read with prefix "vehicle" writes `mass_kg` for "vehicle.mass_kg". A prefixed file
+// may not set "<prefix>.file", the key that names such files.
+struct ConfigLayer {
+  std::filesystem::path file;
+  std::string prefix;
+};
+
 // The effective value of every schema key. Holds its own copy of the schema, so it stays valid
 // after the schema it was resolved from is gone.
 class Config {
@@ -28,6 +36,11 @@ class Config {
   // "--set key=value:"), the key and the allowed range or choices.
   static Config Resolve(const ConfigSchema& schema,
                         const std::optional<std::filesystem::path>& file,
+                        const std::vector<std::string>& sets);
+  // Layers in order: schema defaults, each of `layers` (a later file overrides an earlier one),
+  // then `sets`. Messages name the full key ("vehicle.mass_kg") also for a prefixed file. Throws
+  // std::logic_error on a prefix that is not a table of schema keys.
+  static Config Resolve(const ConfigSchema& schema, const std::vector<ConfigLayer>& layers,
                         const std::vector<std::string>& sets);
 
   // Getters throw std::logic_error on a key not in the schema or of another type: that is a

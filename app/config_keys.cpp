@@ -2,6 +2,9 @@
 
 #include <cstdlib>
 
+#include "app/maneuver_keys.h"
+#include "app/vehicle_keys.h"
+
 namespace teleopsim::app {
 
 std::filesystem::path AssetDir() {
@@ -56,6 +59,8 @@ ConfigSchema BuildSchema() {
               .max = 200.0,
               .min_exclusive = true,
               .help = "speeds of the steer-rate requirement table"});
+  AddVehicleKeys(schema);
+  AddManeuverKeys(schema);
   return schema;
 }
 

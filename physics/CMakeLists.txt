@@ -1,9 +1,15 @@
-# physics/: track geometry and surface; later the Bullet world, vehicle, tyres, aero and gust.
+# physics/: track geometry and surface, the Bullet world, vehicle, tyres, aero and gust.
 add_library(teleopsim_physics STATIC
+  aero.cpp
+  drive_control.cpp
+  environment.cpp
   steer_rate.cpp
+  steering_actuator.cpp
   track.cpp
   track_def.cpp
-  track_grid.cpp)
+  track_grid.cpp
+  tyre.cpp
+  vehicle.cpp)
 target_link_libraries(teleopsim_physics
   PUBLIC teleopsim_options Eigen3::Eigen PkgConfig::BULLET
   PRIVATE tomlplusplus::tomlplusplus)

@@ -12,7 +12,7 @@ constexpr double kGridCell = 2.0;       // m; ~20 samples per cell at the defaul
 constexpr double kLookupBucket = 0.05;  // m; arc-length buckets of the sample index
 constexpr int kNewtonIterations = 4;
 constexpr double kNewtonFinalStep = 1e-6;  // m; the next step would be ~1e-13 m
-constexpr double kSeriesMaxDelta = 0.25;  // rad; the 8th-order series errs < 1e-10 below it
+constexpr double kSeriesMaxDelta = 0.25;   // rad; the 8th-order series errs < 1e-10 below it
 
 // 4-point Gauss-Legendre nodes and weights on [0, 1]: exact for the heading polynomial's
 // cos/sin over a 0.1 m step to ~1e-16 m.

@@ -1,5 +1,6 @@
 teleopsim_add_test(app_test
   config_test.cpp
   track_command_test.cpp
+  vehicle_keys_test.cpp
   LIBS teleopsim_app)
 add_dependencies(app_test teleopsim)

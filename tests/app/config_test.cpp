@@ -122,6 +122,17 @@ class ConfigTest : public ::testing::Test {
     return "";
   }
 
+  // The ConfigError message of resolving `layers`; fails the test if none.
+  std::string LayerError(const std::vector<ConfigLayer>& layers) {
+    try {
+      Config::Resolve(schema_, layers, {});
+    } catch (const ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "no ConfigError for " << layers.size() << " layers";
+    return "";
+  }
+
   std::string ScenarioPath() const { return (dir_ / "scenario.toml").string(); }
 
   ConfigSchema schema_ = TestSchema();
@@ -463,6 +474,72 @@ TEST_F(ConfigTest, GettersRejectUnknownKeysAndWrongTypes) {
 TEST_F(ConfigTest, ConfigOutlivesItsSchema) {
   const Config config = [] { return Config::Resolve(TestSchema(), std::nullopt, {}); }();
   EXPECT_EQ(config.GetInt("sim.threads"), 4);
+}
+
+// ---- layered resolution ----
+
+TEST_F(ConfigTest, PrefixedLayerKeysAreRelativeToThePrefix) {
+  const fs::path steer = WriteToml("steer.toml", "ratio = 12.0\nspeeds_kmh = [1, 2]\n");
+  const fs::path vehicle = WriteToml("car.toml", "mass = 900.0\n");
+  const Config config = Config::Resolve(schema_, {{steer, "steer_rate"}, {vehicle, "vehicle"}}, {});
+  EXPECT_EQ(config.GetFloat("steer_rate.ratio"), 12.0);
+  EXPECT_THAT(config.GetFloatList("steer_rate.speeds_kmh"), ElementsAre(1.0, 2.0));
+  EXPECT_EQ(config.GetFloat("vehicle.mass"), 900.0);
+  EXPECT_TRUE(config == ResolveFile("steer_rate.ratio = 12.0\nsteer_rate.speeds_kmh = [1, 2]\n"
+                                    "vehicle.mass = 900.0\n"));
+}
+
+TEST_F(ConfigTest, LaterLayersOverrideEarlierOnesAndSetsOverrideAll) {
+  const fs::path car = WriteToml("car.toml", "mass = 900.0\n");
+  const fs::path scenario =
+      WriteToml("scenario.toml", "sim.threads = 2\n[vehicle]\nmass = 1000.0\n");
+  const std::vector<ConfigLayer> car_first{{car, "vehicle"}, {scenario, ""}};
+  EXPECT_EQ(Config::Resolve(schema_, car_first, {}).GetFloat("vehicle.mass"), 1000.0);
+  EXPECT_EQ(
+      Config::Resolve(schema_, {{scenario, ""}, {car, "vehicle"}}, {}).GetFloat("vehicle.mass"),
+      900.0);
+  const Config config = Config::Resolve(schema_, car_first, {"vehicle.mass=1100", "sim.threads=5"});
+  EXPECT_EQ(config.GetFloat("vehicle.mass"), 1100.0);
+  EXPECT_EQ(config.GetInt("sim.threads"), 5);
+  EXPECT_TRUE(Config::Resolve(schema_, std::vector<ConfigLayer>{}, {}) ==
+              Config::Resolve(schema_, std::nullopt, {}));
+  // The single-file form is one absolute layer.
+  EXPECT_TRUE(Config::Resolve(schema_, scenario, {"dt=0.5"}) ==
+              Config::Resolve(schema_, {{scenario, ""}}, {"dt=0.5"}));
+}
+
+TEST_F(ConfigTest, PrefixedLayerErrorsNameFileAndFullKey) {
+  auto error = [&](const std::string& content) {
+    return LayerError({{WriteToml("car.toml", content), "vehicle"}});
+  };
+  const std::string car = (dir_ / "car.toml").string();
+  EXPECT_THAT(error("\nmass = 50.0\n"),
+              HasSubstr(car + ": line 2: key 'vehicle.mass' must be in [100, 10000] kg, got 50"));
+  EXPECT_THAT(error("mass = \"heavy\"\n"),
+              HasSubstr("key 'vehicle.mass' expects a number in [100, 10000] kg"));
+  EXPECT_THAT(error("[wheel]\nradius = 0.3\n"),
+              HasSubstr(car + ": line 2: unknown key 'vehicle.wheel.radius'"));
+  EXPECT_THAT(error("mas = 900.0\n"), HasSubstr("did you mean 'vehicle.mass'?"));
+  EXPECT_THAT(error("vehicle.mass = 900.0\n"),
+              HasSubstr("unknown key 'vehicle.vehicle.mass' (keys in this file are relative to "
+                        "'vehicle': write 'mass')"));
+  EXPECT_THAT(error("[sim]\nthreads = 2\n"),
+              HasSubstr("(keys in this file are relative to 'vehicle'; set 'sim.threads' in the "
+                        "scenario file or with --set)"));
+  EXPECT_THAT(error("mass = = 1\n"), HasSubstr(car + ": line 1, column "));
+  // A prefix that is not a table of keys is a programming error, whatever the file says.
+  EXPECT_THROW(Config::Resolve(schema_, {{dir_ / "car.toml", "dt"}}, {}), std::logic_error);
+  EXPECT_THROW(Config::Resolve(schema_, {{dir_ / "car.toml", "nothing"}}, {}), std::logic_error);
+}
+
+TEST_F(ConfigTest, PrefixedLayerMayNotSetItsFileKey) {
+  const fs::path file = WriteToml("track.toml", "file = \"other.toml\"\n");
+  EXPECT_THAT(
+      LayerError({{file, "track"}}),
+      HasSubstr(file.string() + ": line 1: key 'track.file' cannot be set in the file it selects"));
+  // An absolute layer may set it.
+  const fs::path scenario = WriteToml("s.toml", "track.file = \"/t.toml\"\n");
+  EXPECT_EQ(Config::Resolve(schema_, {{scenario, ""}}, {}).GetPath("track.file"), "/t.toml");
 }
 
 TEST(ConfigSchemaTest, AddRejectsInvalidKeys) {

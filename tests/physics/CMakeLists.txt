@@ -3,4 +3,5 @@ teleopsim_add_test(physics_track_test
   track_def_test.cpp
   track_geometry_test.cpp
   track_projection_test.cpp
+  tyre_test.cpp
   LIBS teleopsim_physics)
