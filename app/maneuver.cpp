@@ -99,6 +99,19 @@ double Slope(const std::vector<double>& x, const std::vector<double>& y) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+// first time after `after` that value(s) rises through `level`, interpolated between samples
+double Crossing(const std::vector<VehicleState>& samples,
+                const std::function<double(const VehicleState&)>& value, double level,
+                double after) {
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const double a = value(samples[i - 1]), b = value(samples[i]);
+    if (samples[i].t > after && a < level && b >= level) {
+      return samples[i - 1].t + (level - a) / (b - a) * (samples[i].t - samples[i - 1].t);
+    }
+  }
+  return std::nan("");
+}
+
 VehicleCommand Hold(double steer_wheel, double accel) {
   return {steer_wheel, accel};
 }
@@ -286,12 +299,12 @@ nlohmann::ordered_json StepSteer(const physics::VehicleParams& p, const Maneuver
   }
   r_ss /= n;
   ay_ss /= n;
-  double t50 = -1, t90 = -1, t_peak = 0, r_peak = 0;
+  const double t50 = Crossing(samples, [](const VehicleState& s) { return s.steer_wheel; },
+                              0.5 * target, 0.0);
+  const double t90 =
+      Crossing(samples, [](const VehicleState& s) { return s.omega_B.z(); }, 0.9 * r_ss, t50);
+  double t_peak = 0, r_peak = 0;
   for (const VehicleState& s : samples) {
-    if (t50 < 0 && s.steer_wheel >= 0.5 * target)
-      t50 = s.t;
-    if (t50 >= 0 && t90 < 0 && s.omega_B.z() >= 0.9 * r_ss)
-      t90 = s.t;
     if (s.omega_B.z() > r_peak) {
       r_peak = s.omega_B.z();
       t_peak = s.t;
@@ -387,19 +400,20 @@ nlohmann::ordered_json ActuatorStep(const physics::VehicleParams& p, const Maneu
   const Environment env(1.0);
   Run run(p, env, m.dt, "actuator", csv);
   run.vehicle().Reset({.speed = 5.0});
-  double t10 = -1, t90 = -1, t_done = -1;
+  // the ramp's slope by least squares over 10-90 % of the travel, at the plant rate
+  std::vector<double> ramp_t, ramp_angle;
+  double t_done = -1;
   run.Drive(1.0, [&](const VehicleState& s) {
-    if (t10 < 0 && s.steer_wheel >= 0.1 * kTarget)
-      t10 = s.t;
-    if (t90 < 0 && s.steer_wheel >= 0.9 * kTarget)
-      t90 = s.t;
-    if (t_done < 0 && s.steer_wheel >= kTarget - 1e-9)
-      t_done = s.t;
+    if (s.steer_wheel >= 0.1 * kTarget && s.steer_wheel <= 0.9 * kTarget) {
+      ramp_t.push_back(s.t);
+      ramp_angle.push_back(s.steer_wheel * kDeg);
+    }
+    if (t_done < 0 && s.steer_wheel >= kTarget - 1e-9) t_done = s.t;
     return Hold(s.t >= kStepTime - 1e-12 ? kTarget : 0.0, 0.0);
   });
   nlohmann::ordered_json out;
   out["limit_dps"] = p.steering.rate_limit_dps;
-  out["rate_dps"] = 0.8 * kTarget * kDeg / (t90 - t10);
+  out["rate_dps"] = Slope(ramp_t, ramp_angle);
   out["time_to_target_s"] = t_done - kStepTime;
   out["final_deg"] = run.vehicle().state().steer_wheel * kDeg;
   out["state_hash"] = Hex(run.vehicle().StateHash());

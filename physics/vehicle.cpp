@@ -163,9 +163,21 @@ void Vehicle::Reset(const VehicleStart& start) {
     mu_hint_[w] = kNoHint;
   }
   wind_hint_.fill(kNoHint);
+  // the state before the first step reports the static loads, not zero
+  fz_ = StaticWheelLoads();
+  tyre_ = {};
+  for (int w = 0; w < kWheels; ++w) {
+    const Eigen::Vector3d wheel_W = p_WB + q_WB * pivot_B_[w];
+    mu_[w] = environment_.Mu(wheel_W.head<2>(), &mu_hint_[w]);
+  }
   actuator_.Reset(0.0);
   drive_.Reset();
   front_lateral_force_ = 0.0;
+  wheel_steer_ = {};
+  last_drive_ = {};
+  brake_torque_ = {};
+  wind_W_ = Eigen::Vector2d::Zero();
+  aero_side_force_ = 0.0;
   prev_v_W_ = v_W;
   t_ = 0.0;
   UpdateState();

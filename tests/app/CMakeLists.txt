@@ -1,5 +1,7 @@
 teleopsim_add_test(app_test
   config_test.cpp
+  maneuver_command_test.cpp
+  maneuver_test.cpp
   track_command_test.cpp
   vehicle_keys_test.cpp
   LIBS teleopsim_app)

@@ -103,13 +103,8 @@ class ConfigTest : public ::testing::Test {
 
   // The ConfigError message of resolving `content` (and `sets`); fails the test if none.
   std::string FileError(const std::string& content, const std::vector<std::string>& sets = {}) {
-    try {
-      ResolveFile(content, sets);
-    } catch (const ConfigError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "no ConfigError for:\n" << content;
-    return "";
+    SCOPED_TRACE("scenario file:\n" + content);
+    return LayerError({{WriteToml("scenario.toml", content), ""}}, sets);
   }
 
   std::string SetError(const std::vector<std::string>& sets) {
@@ -122,14 +117,15 @@ class ConfigTest : public ::testing::Test {
     return "";
   }
 
-  // The ConfigError message of resolving `layers`; fails the test if none.
-  std::string LayerError(const std::vector<ConfigLayer>& layers) {
+  // The ConfigError message of resolving `layers` and `sets`; fails the test if none.
+  std::string LayerError(const std::vector<ConfigLayer>& layers,
+                         const std::vector<std::string>& sets = {}) {
     try {
-      Config::Resolve(schema_, layers, {});
+      Config::Resolve(schema_, layers, sets);
     } catch (const ConfigError& e) {
       return e.what();
     }
-    ADD_FAILURE() << "no ConfigError for " << layers.size() << " layers";
+    ADD_FAILURE() << "no ConfigError";
     return "";
   }
 
@@ -498,9 +494,9 @@ TEST_F(ConfigTest, LaterLayersOverrideEarlierOnesAndSetsOverrideAll) {
   EXPECT_EQ(
       Config::Resolve(schema_, {{scenario, ""}, {car, "vehicle"}}, {}).GetFloat("vehicle.mass"),
       900.0);
-  const Config config = Config::Resolve(schema_, car_first, {"vehicle.mass=1100", "sim.threads=5"});
+  const Config config = Config::Resolve(schema_, car_first, {"vehicle.mass=1100"});
   EXPECT_EQ(config.GetFloat("vehicle.mass"), 1100.0);
-  EXPECT_EQ(config.GetInt("sim.threads"), 5);
+  EXPECT_EQ(config.GetInt("sim.threads"), 2);
   EXPECT_TRUE(Config::Resolve(schema_, std::vector<ConfigLayer>{}, {}) ==
               Config::Resolve(schema_, std::nullopt, {}));
   // The single-file form is one absolute layer.

@@ -1,5 +1,7 @@
 // End to end: the `teleopsim track` and `teleopsim config` commands as a user runs them.
 #include <gtest/gtest.h>
+
+#include "tests/app/run_cli.h"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -9,44 +11,7 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-const fs::path kAssets = TELEOPSIM_ASSET_DIR;
-
-struct RunResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunTeleopsim(const std::string& args) {
-  const std::string command = std::string(TELEOPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr)
-    output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string FirstLine(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  return line;
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("track_cmd_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
+using namespace teleopsim::testing_cli;
 
 TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
   const fs::path out = FreshDir("report");
