@@ -16,7 +16,6 @@ std::filesystem::path AssetDir() {
 
 ConfigSchema BuildSchema() {
   ConfigSchema schema;
-  const physics::SteerRateParams steer;
   schema.Add({.name = "track.file",
               .type = ConfigType::kPath,
               .default_value = (AssetDir() / "tracks/paper.toml").string(),
@@ -28,29 +27,6 @@ ConfigSchema BuildSchema() {
               .min = 0.005,
               .max = 0.1,
               .help = "largest distance between centreline samples"});
-  schema.Add({.name = "steer_rate.wheelbase_m",
-              .type = ConfigType::kFloat,
-              .default_value = steer.wheelbase_m,
-              .unit = "m",
-              .min = 0.0,
-              .max = 10.0,
-              .min_exclusive = true,
-              .help = "wheelbase L of the Ackermann steer-rate estimate"});
-  schema.Add({.name = "steer_rate.ratio",
-              .type = ConfigType::kFloat,
-              .default_value = steer.steer_ratio,
-              .min = 0.0,
-              .max = 100.0,
-              .min_exclusive = true,
-              .help = "steering-wheel angle per road-wheel angle"});
-  schema.Add({.name = "steer_rate.limit_dps",
-              .type = ConfigType::kFloat,
-              .default_value = steer.limit_dps,
-              .unit = "deg/s",
-              .min = 0.0,
-              .max = 3600.0,
-              .min_exclusive = true,
-              .help = "steering actuator rate limit at the steering wheel"});
   schema.Add({.name = "steer_rate.speeds_kmh",
               .type = ConfigType::kFloatList,
               .default_value = std::vector<double>{14, 16, 18, 20, 22, 24, 26},
@@ -65,10 +41,12 @@ ConfigSchema BuildSchema() {
 }
 
 physics::SteerRateParams SteerRateParamsFrom(const Config& config) {
+  // the paper's estimate uses the car's own wheelbase, ratio and actuator limit
   physics::SteerRateParams p;
-  p.wheelbase_m = config.GetFloat("steer_rate.wheelbase_m");
-  p.steer_ratio = config.GetFloat("steer_rate.ratio");
-  p.limit_dps = config.GetFloat("steer_rate.limit_dps");
+  p.wheelbase_m =
+      config.GetFloat("vehicle.cg_to_front_m") + config.GetFloat("vehicle.cg_to_rear_m");
+  p.steer_ratio = config.GetFloat("vehicle.steering.ratio");
+  p.limit_dps = config.GetFloat("vehicle.steering.rate_limit_dps");
   return p;
 }
 

@@ -299,10 +299,10 @@ nlohmann::ordered_json StepSteer(const physics::VehicleParams& p, const Maneuver
   }
   r_ss /= n;
   ay_ss /= n;
-  const double t50 = Crossing(samples, [](const VehicleState& s) { return s.steer_wheel; },
-                              0.5 * target, 0.0);
-  const double t90 =
-      Crossing(samples, [](const VehicleState& s) { return s.omega_B.z(); }, 0.9 * r_ss, t50);
+  const double t50 = Crossing(
+      samples, [](const VehicleState& s) { return s.steer_wheel; }, 0.5 * target, 0.0);
+  const double t90 = Crossing(
+      samples, [](const VehicleState& s) { return s.omega_B.z(); }, 0.9 * r_ss, t50);
   double t_peak = 0, r_peak = 0;
   for (const VehicleState& s : samples) {
     if (s.omega_B.z() > r_peak) {
@@ -408,7 +408,8 @@ nlohmann::ordered_json ActuatorStep(const physics::VehicleParams& p, const Maneu
       ramp_t.push_back(s.t);
       ramp_angle.push_back(s.steer_wheel * kDeg);
     }
-    if (t_done < 0 && s.steer_wheel >= kTarget - 1e-9) t_done = s.t;
+    if (t_done < 0 && s.steer_wheel >= kTarget - 1e-9)
+      t_done = s.t;
     return Hold(s.t >= kStepTime - 1e-12 ? kTarget : 0.0, 0.0);
   });
   nlohmann::ordered_json out;

@@ -101,8 +101,6 @@ void VisitTyre(V& v, physics::TyreParams& t) {
            "speed where the low-speed damping has faded out");
   v.Number("tyre.low_speed_damping_ratio", t.low_speed_damping_ratio, Within(0, 5),
            "tread damping at standstill, of critical");
-  v.Number("tyre.corner_mass_kg", t.corner_mass_kg, Positive(5000, "kg"),
-           "vehicle mass per wheel for the low-speed damping");
   v.Number("tyre.airborne_relaxation_s", t.airborne_relaxation_s, Positive(1, "s"),
            "carcass spring-back time constant off the ground");
 }

@@ -52,7 +52,8 @@ struct TyreParams {
   double v_low_mps = 2.0;                // speed where the damping has faded out, m/s (1-3 typ)
   double low_speed_damping_ratio = 0.5;  // at standstill, of the critical damping of the tread
                                          // spring K / sigma against corner_mass_kg, - (0.5)
-  double corner_mass_kg = 420.0;         // vehicle mass carried by this wheel, kg (420 typ)
+  double corner_mass_kg = 420.0;         // vehicle mass carried by this wheel, kg (420 typ; the
+                                         // vehicle sets it from each wheel's static load)
 
   // Once the wheel leaves the ground the carcass springs back with this time constant.
   double airborne_relaxation_s = 0.01;  // s (0.01 typ)

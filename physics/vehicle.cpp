@@ -115,6 +115,8 @@ void Vehicle::BuildMultiBody() {
     // each spring carries its share of the sprung weight, by lever about the sprung CG
     const double lever = IsFront(w) ? lr + xs : lf - xs;
     preload_[w] = 0.5 * sprung_mass_ * kGravity * lever / wheelbase;
+    tyre_params_[w] = p.tyre;
+    tyre_params_[w].corner_mass_kg = preload_[w] / kGravity + mass[w];
   }
 
   auto body = std::make_unique<btMultiBody>(
@@ -267,8 +269,8 @@ void Vehicle::ApplyCornerForces(const std::array<Corner, kWheels>& corners,
                              params_.tyre.vertical_damping_nspm * c.velocity_W.dot(n));
     }
     mu_[w] = environment_.Mu(c.contact_W.head<2>(), &mu_hint_[w]);
-    tyre_[w] = StepTyre(params_.tyre, {fz, mu_[w], c.vx, c.vy, omega_[w] * c.rolling_radius}, dt_,
-                        &slip_[w]);
+    tyre_[w] = StepTyre(tyre_params_[w], {fz, mu_[w], c.vx, c.vy, omega_[w] * c.rolling_radius},
+                        dt_, &slip_[w]);
     fz_[w] = fz;
     if (IsFront(w))
       front_lateral_force_ += tyre_[w].fy;

@@ -81,6 +81,7 @@ class Vehicle {
   Eigen::Vector3d cg_offset_B_ = Eigen::Vector3d::Zero();  // whole-car CG minus sprung CG, in B
   std::array<Eigen::Vector3d, kWheels> pivot_B_{};         // static wheel centre, from sprung CG
   std::array<double, kWheels> preload_{};                  // static spring force, N
+  std::array<TyreParams, kWheels> tyre_params_{};          // the tyre with its corner mass
   double sprung_cg_height_ = 0.0;                          // over the ground at rest, m
 
   // integrated state besides Bullet's

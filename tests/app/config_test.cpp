@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/config_schema.h"
+#include "tests/app/temp_dir_test.h"
 
 namespace teleopsim::app {
 namespace {
@@ -79,24 +80,8 @@ ConfigSchema TestSchema() {
   return schema;
 }
 
-class ConfigTest : public ::testing::Test {
+class ConfigTest : public testing_files::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / "teleopsim_config_test" /
-           (std::string(info->test_suite_name()) + "." + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path WriteToml(const std::string& name, const std::string& content) const {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << content;
-    return path;
-  }
-
   Config ResolveFile(const std::string& content, const std::vector<std::string>& sets = {}) {
     return Config::Resolve(schema_, WriteToml("scenario.toml", content), sets);
   }
@@ -132,7 +117,6 @@ class ConfigTest : public ::testing::Test {
   std::string ScenarioPath() const { return (dir_ / "scenario.toml").string(); }
 
   ConfigSchema schema_ = TestSchema();
-  fs::path dir_;
 };
 
 TEST_F(ConfigTest, DefaultsWithoutFileOrSets) {

@@ -13,10 +13,10 @@ TEST(ManeuverCommand, WritesTimeseriesSummaryAndConfig) {
   const fs::path out = FreshDir("maneuver");
   const RunResult r = RunTeleopsim("maneuver static --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(FirstLine(out / "timeseries.csv").rfind(
-                "t,x,y,z,roll,pitch,yaw,vx,vy,yaw_rate,ax,ay,steer_wheel_deg,road_wheel_deg,"
-                "fz_fl,fz_fr,fz_rl,fz_rr",
-                0),
+  EXPECT_EQ(FirstLine(out / "timeseries.csv")
+                .rfind("t,x,y,z,roll,pitch,yaw,vx,vy,yaw_rate,ax,ay,steer_wheel_deg,road_wheel_deg,"
+                       "fz_fl,fz_fr,fz_rl,fz_rr",
+                       0),
             0u);
   const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
   EXPECT_EQ(summary["maneuver"], "static");
@@ -26,9 +26,9 @@ TEST(ManeuverCommand, WritesTimeseriesSummaryAndConfig) {
 
 TEST(ManeuverCommand, SecondVehicleAndOverrides) {
   const fs::path out = FreshDir("maneuver_compact");
-  const RunResult r = RunTeleopsim("maneuver actuator-step --vehicle " +
-                                   (kAssets / "vehicles/compact.toml").string() +
-                                   " --set vehicle.steering.rate_limit_dps=720 --out " + out.string());
+  const RunResult r = RunTeleopsim(
+      "maneuver actuator-step --vehicle " + (kAssets / "vehicles/compact.toml").string() +
+      " --set vehicle.steering.rate_limit_dps=720 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
   EXPECT_EQ(summary["vehicle"], "compact");
@@ -36,9 +36,9 @@ TEST(ManeuverCommand, SecondVehicleAndOverrides) {
 }
 
 TEST(ManeuverCommand, BadInputFailsBeforeWritingAnything) {
-  for (const std::string& args : {std::string("static --set vehicle.mass_kg=-5"),
-                                  std::string("static --set plant.dt_s=0.01"),
-                                  std::string("static --vehicle /nonexistent.toml")}) {
+  for (const std::string& args :
+       {std::string("static --set vehicle.mass_kg=-5"), std::string("static --set plant.dt_s=0.01"),
+        std::string("static --vehicle /nonexistent.toml")}) {
     const fs::path out = FreshDir("maneuver_bad");
     const RunResult r = RunTeleopsim("maneuver " + args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;

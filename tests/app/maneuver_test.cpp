@@ -12,18 +12,20 @@ namespace teleopsim::app {
 namespace {
 
 // Acceptance bands from the issue; the model's measured values are in the comments.
-constexpr double kStaticLoadTolerance = 0.01;      // measured 0.004 %
-constexpr double kLaunchTolerance = 0.15;          // measured ratios 0.87-0.95
-constexpr double kBrakeShort = 0.05;               // measured ratios 0.99-1.05
+constexpr double kStaticLoadTolerance = 0.01;  // measured 0.004 %
+constexpr double kLaunchTolerance = 0.15;      // measured ratios 0.87-0.95
+constexpr double kBrakeShort = 0.05;           // measured ratios 0.99-1.05
 constexpr double kBrakeLong = 0.15;
-constexpr double kRateTolerance = 1e-3;            // actuator slope; measured exact
-constexpr double kStepSizeTolerance = 0.02;        // 1 vs 2 kHz; measured < 0.5 %
+constexpr double kRateTolerance = 1e-3;      // actuator slope; measured exact
+constexpr double kStepSizeTolerance = 0.02;  // 1 vs 2 kHz; measured < 0.5 %
 
 physics::VehicleParams Sedan() {
   return VehicleParamsFrom(ResolveWithVehicle(BuildSchema(), std::nullopt, {}));
 }
 
-const nlohmann::ordered_json& Result(const ManeuverOutput& out) { return out.summary["result"]; }
+const nlohmann::ordered_json& Result(const ManeuverOutput& out) {
+  return out.summary["result"];
+}
 
 TEST(Maneuver, StaticLoadsMatchTheAxleLoads) {
   const auto r = Result(RunManeuver("static", Sedan(), {}));
@@ -98,8 +100,8 @@ TEST(Maneuver, OneAndTwoKilohertzAgree) {
   auto near = [](double a, double b) { return std::abs(a / b - 1.0) <= kStepSizeTolerance; };
   const auto step1 = Result(RunManeuver("step-steer", car, {}));
   const auto step2 = Result(RunManeuver("step-steer", car, fine));
-  for (const char* key : {"response_time_s", "peak_response_time_s", "steady_yaw_rate_dps",
-                          "steady_ay_mps2"}) {
+  for (const char* key :
+       {"response_time_s", "peak_response_time_s", "steady_yaw_rate_dps", "steady_ay_mps2"}) {
     EXPECT_TRUE(near(step1[key], step2[key])) << key << ": " << step1[key] << " vs " << step2[key];
   }
   const auto circle1 = Result(RunManeuver("steady-circle", car, {}));
@@ -120,8 +122,9 @@ TEST(Maneuver, IdenticalRunsAreBitIdentical) {
 }
 
 TEST(Maneuver, TheSecondVehicleRunsEveryManeuver) {
-  const physics::VehicleParams compact = VehicleParamsFrom(ResolveWithVehicle(
-      BuildSchema(), std::nullopt, {"vehicle.file=" + (AssetDir() / "vehicles/compact.toml").string()}));
+  const physics::VehicleParams compact = VehicleParamsFrom(
+      ResolveWithVehicle(BuildSchema(), std::nullopt,
+                         {"vehicle.file=" + (AssetDir() / "vehicles/compact.toml").string()}));
   EXPECT_NE(compact.mass_kg, Sedan().mass_kg);
   for (const std::string& name : ManeuverNames()) {
     const ManeuverOutput out = RunManeuver(name, compact, {});

@@ -1,13 +1,13 @@
 // End to end: the `teleopsim track` and `teleopsim config` commands as a user runs them.
 #include <gtest/gtest.h>
-
-#include "tests/app/run_cli.h"
 #include <sys/wait.h>
 
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "tests/app/run_cli.h"
 
 namespace {
 
@@ -54,7 +54,7 @@ TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
   // the resolved configuration repeats the run exactly
   const fs::path again = FreshDir("again");
   const RunResult r2 = RunTeleopsim("track --config " + (out / "config.resolved.toml").string() +
-                                 " --out " + again.string());
+                                    " --out " + again.string());
   ASSERT_EQ(r2.exit_code, 0) << r2.output;
   for (const char* f : {"centerline.csv", "steer_rate.csv", "track.json", "config.resolved.toml"}) {
     EXPECT_EQ(Slurp(out / f), Slurp(again / f)) << f;
@@ -64,7 +64,7 @@ TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
 TEST(TrackCommand, OverridesReachTheReport) {
   const fs::path out = FreshDir("override");
   const RunResult r = RunTeleopsim(
-      "track --set steer_rate.speeds_kmh=10,30 --set steer_rate.limit_dps=500 "
+      "track --set steer_rate.speeds_kmh=10,30 --set vehicle.steering.rate_limit_dps=500 "
       "--track " +
       (kAssets / "tracks/figure8.toml").string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -82,8 +82,8 @@ TEST(TrackCommand, BadInputFailsBeforeWritingAnything) {
   const fs::path bad_track = fs::path(testing::TempDir()) / "bad_track.toml";
   std::ofstream(bad_track) << "name = \"x\"\nwidth_m = -1.0\nregions = [\"A\"]\n";
   for (const Case& c : std::vector<Case>{
-           {"--set steer_rate.ratio=-3", "steer_rate.ratio"},
-           {"--set steer_rate.ratio=abc", "steer_rate.ratio"},
+           {"--set vehicle.steering.ratio=-3", "vehicle.steering.ratio"},
+           {"--set steer_rate.speeds_kmh=abc", "steer_rate.speeds_kmh"},
            {"--set track.nosuchkey=1", "track.nosuchkey"},
            {"--set track.sample_spacing_m=0.5", "track.sample_spacing_m"},
            {"--track " + bad_track.string(), bad_track.string() + ": key 'width_m'"},
@@ -108,8 +108,8 @@ TEST(ConfigCommand, EveryShippedScenarioResolves) {
   }
   EXPECT_GE(scenarios, 2);
   const fs::path out = FreshDir("scenario");
-  const RunResult r = RunTeleopsim("track --config " + (kAssets / "scenarios/figure8.toml").string() +
-                                   " --out " + out.string());
+  const RunResult r = RunTeleopsim(
+      "track --config " + (kAssets / "scenarios/figure8.toml").string() + " --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(nlohmann::json::parse(Slurp(out / "track.json"))["name"], "figure8");
 }
@@ -117,12 +117,13 @@ TEST(ConfigCommand, EveryShippedScenarioResolves) {
 TEST(ConfigCommand, ListsEveryKeyWithUnitAndRange) {
   const RunResult r = RunTeleopsim("config --list");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  for (const char* key : {"track.file", "track.sample_spacing_m", "steer_rate.wheelbase_m",
-                          "steer_rate.ratio", "steer_rate.limit_dps", "steer_rate.speeds_kmh"}) {
+  for (const char* key :
+       {"track.file", "track.sample_spacing_m", "steer_rate.speeds_kmh", "vehicle.file",
+        "vehicle.mass_kg", "vehicle.steering.ratio", "plant.dt_s", "maneuver.mu_list"}) {
     EXPECT_NE(r.output.find(key), std::string::npos) << key;
   }
   EXPECT_NE(r.output.find("deg/s"), std::string::npos);
-  const RunResult resolved = RunTeleopsim("config --set steer_rate.ratio=15");
+  const RunResult resolved = RunTeleopsim("config --set vehicle.steering.ratio=15");
   ASSERT_EQ(resolved.exit_code, 0) << resolved.output;
   EXPECT_NE(resolved.output.find("ratio = 15.0"), std::string::npos) << resolved.output;
 }

@@ -17,6 +17,7 @@
 #include "app/config.h"
 #include "app/config_keys.h"
 #include "physics/vehicle_params.h"
+#include "tests/app/temp_dir_test.h"
 
 namespace teleopsim::app {
 namespace {
@@ -99,7 +100,6 @@ std::vector<std::pair<std::string, bool>> CompareFields(const VehicleParams& a,
   TELEOPSIM_FIELD(tyre.sigma_k_m);
   TELEOPSIM_FIELD(tyre.v_low_mps);
   TELEOPSIM_FIELD(tyre.low_speed_damping_ratio);
-  TELEOPSIM_FIELD(tyre.corner_mass_kg);
   TELEOPSIM_FIELD(tyre.airborne_relaxation_s);
   TELEOPSIM_FIELD(aero.frontal_area_m2);
   TELEOPSIM_FIELD(aero.ref_length_m);
@@ -178,23 +178,8 @@ void Flatten(const toml::table& table, const std::string& prefix,
   }
 }
 
-class VehicleKeysTest : public ::testing::Test {
+class VehicleKeysTest : public testing_files::TempDirTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / "teleopsim_vehicle_keys_test" / info->name();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path WriteToml(const std::string& name, const std::string& content) const {
-    const fs::path path = dir_ / name;
-    fs::create_directories(path.parent_path());
-    std::ofstream(path) << content;
-    return path;
-  }
-
   VehicleParams Params(const std::optional<fs::path>& scenario,
                        const std::vector<std::string>& sets = {}) const {
     return VehicleParamsFrom(ResolveWithVehicle(schema_, scenario, sets));
@@ -222,7 +207,6 @@ class VehicleKeysTest : public ::testing::Test {
   static fs::path Asset(const std::string& name) { return AssetDir() / "vehicles" / name; }
 
   const ConfigSchema schema_ = BuildSchema();
-  fs::path dir_;
 };
 
 TEST_F(VehicleKeysTest, EveryFieldIsAKeyAndEveryKeyAField) {

@@ -10,16 +10,16 @@ namespace {
 
 using namespace teleopsim::physics;
 
-// Cornering at 26 km/h with a gently weaving steer: every force path is active.
-void BM_PlantStepUniform(benchmark::State& state) {
-  const Environment env(1.0);
+// Cornering at 26 km/h with a gently weaving steer, so every force path is active; the car is
+// put back every `reset_after` simulated seconds to stay on the track.
+void StepCar(benchmark::State& state, const Environment& env, double reset_after) {
   Vehicle car(VehicleParams{}, env, 1e-3);
   car.Reset({.speed = 26.0 / 3.6});
   double t = 0.0;
   for (auto _ : state) {
     car.Step({0.6 * std::sin(t), 0.2});
     t += 1e-3;
-    if (t > 60.0) {
+    if (t > reset_after) {
       state.PauseTiming();
       car.Reset({.speed = 26.0 / 3.6});
       t = 0.0;
@@ -29,27 +29,16 @@ void BM_PlantStepUniform(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * 1e-3, benchmark::Counter::kIsRate);
 }
+
+void BM_PlantStepUniform(benchmark::State& state) {
+  StepCar(state, Environment(1.0), 60.0);
+}
 BENCHMARK(BM_PlantStepUniform);
 
-// The same on the paper track: mu per wheel and the gusts by hinted projection.
+// On the paper track: mu per wheel and the gusts per axle station by hinted projection.
 void BM_PlantStepOnTrack(benchmark::State& state) {
   const Track track = Track::Load(std::filesystem::path(TELEOPSIM_ASSET_DIR) / "tracks/paper.toml");
-  const Environment env(track);
-  Vehicle car(VehicleParams{}, env, 1e-3);
-  car.Reset({.speed = 26.0 / 3.6});
-  double t = 0.0;
-  for (auto _ : state) {
-    car.Step({0.6 * std::sin(t), 0.2});
-    t += 1e-3;
-    if (t > 20.0) {
-      state.PauseTiming();
-      car.Reset({.speed = 26.0 / 3.6});
-      t = 0.0;
-      state.ResumeTiming();
-    }
-  }
-  state.counters["real_time_factor"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * 1e-3, benchmark::Counter::kIsRate);
+  StepCar(state, Environment(track), 20.0);
 }
 BENCHMARK(BM_PlantStepOnTrack);
 
