@@ -30,6 +30,7 @@ target_include_directories(teleopsim_options INTERFACE ${CMAKE_CURRENT_SOURCE_DI
 # Assets are found relative to the source tree unless TELEOPSIM_ASSETS overrides it at run time.
 target_compile_definitions(teleopsim_options INTERFACE
   TELEOPSIM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
+  TELEOPSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   TELEOPSIM_VERSION="${PROJECT_VERSION}")
 
 add_subdirectory(physics)

@@ -1,14 +1,23 @@
 # app/: command line, configuration, reports. Everything but main() is a library so tests can link it.
 add_library(teleopsim_app STATIC
   atomic_file.cpp
+  closed_loop.cpp
   cli.cpp
   config.cpp
   config_keys.cpp
   config_schema.cpp
   maneuver.cpp
   maneuver_keys.cpp
+  process_pool.cpp
+  progress.cpp
+  run_command.cpp
+  run_keys.cpp
+  run_output.cpp
+  run_settings.cpp
+  sweep_command.cpp
   config_text.cpp
   track_report.cpp
+  tune_command.cpp
   vehicle_keys.cpp)
 target_link_libraries(teleopsim_app
   PUBLIC teleopsim_options teleopsim_physics teleopsim_control teleopsim_render

@@ -8,8 +8,10 @@
 #include <vector>
 
 #include "app/atomic_file.h"
+#include "app/commands.h"
 #include "app/config.h"
 #include "app/config_keys.h"
+#include "app/config_options.h"
 #include "app/maneuver.h"
 #include "app/maneuver_keys.h"
 #include "app/track_report.h"
@@ -18,27 +20,6 @@
 
 namespace teleopsim::app {
 namespace {
-
-// Options every simulation command shares: the scenario file and its overrides.
-struct ConfigOptions {
-  std::string config_file;
-  std::vector<std::string> sets;
-
-  void AddTo(CLI::App& command) {
-    command.add_option("--config", config_file, "scenario file (assets/scenarios/*.toml)")
-        ->check(CLI::ExistingFile);
-    command
-        .add_option("--set", sets, "override one key, key=value (repeatable; see config --list)")
-        ->take_all();
-  }
-
-  Config Resolve(const ConfigSchema& schema) const {
-    std::optional<std::filesystem::path> file;
-    if (!config_file.empty())
-      file = config_file;
-    return ResolveWithVehicle(schema, file, sets);
-  }
-};
 
 int RunTrack(const ConfigOptions& options, const std::string& track_file,
              const std::filesystem::path& out) {
@@ -117,6 +98,9 @@ int RunCli(int argc, char** argv) {
   maneuver->add_option("--vehicle", vehicle_file, "vehicle file (same as --set vehicle.file=FILE)");
   maneuver->add_option("--out", maneuver_out, "output directory")->required();
 
+  const std::vector<CommandRunner> runners = {AddRunCommand(app), AddSweepCommand(app),
+                                              AddTuneCommand(app)};
+
   ConfigOptions config_options;
   bool list = false;
   CLI::App* config = app.add_subcommand(
@@ -137,6 +121,10 @@ int RunCli(int argc, char** argv) {
       return RunConfig(config_options, list);
     if (*maneuver) {
       return RunManeuverCommand(maneuver_options, maneuver_name, vehicle_file, maneuver_out);
+    }
+    for (const CommandRunner& run : runners) {
+      if (const int code = run(); code >= 0)
+        return code;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "teleopsim: error: %s\n", e.what());

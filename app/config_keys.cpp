@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "app/maneuver_keys.h"
+#include "app/run_keys.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app {
@@ -37,6 +38,7 @@ ConfigSchema BuildSchema() {
               .help = "speeds of the steer-rate requirement table"});
   AddVehicleKeys(schema);
   AddManeuverKeys(schema);
+  AddRunKeys(schema);
   return schema;
 }
 

@@ -1,4 +1,11 @@
 # control/: delay channel, driver models, Smith predictor, speed controller and the Ipopt NMPC.
 add_library(teleopsim_control STATIC
+  delay_model.cpp
+  drivers.cpp
+  gains_table.cpp
+  kinematic_model.cpp
+  smith_predictor.cpp
   speed_controller.cpp)
-target_link_libraries(teleopsim_control PUBLIC teleopsim_options teleopsim_physics PkgConfig::IPOPT)
+target_link_libraries(teleopsim_control
+  PUBLIC teleopsim_options teleopsim_physics PkgConfig::IPOPT
+  PRIVATE tomlplusplus::tomlplusplus)

@@ -181,7 +181,6 @@ void Vehicle::Reset(const VehicleStart& start) {
   wind_W_ = Eigen::Vector2d::Zero();
   aero_side_force_ = 0.0;
   prev_v_W_ = v_W;
-  t_ = 0.0;
   UpdateState();
 }
 
@@ -209,7 +208,7 @@ void Vehicle::Step(const VehicleCommand& command) {
 
   // integrate: Bullet steps the multibody exactly once by dt (forces are cleared after it)
   bullet_->world.stepSimulation(dt_, 0);
-  t_ += dt_;
+  ++steps_;  // time as a step count times dt: every module's clock agrees exactly
   UpdateState();
 }
 
@@ -371,7 +370,7 @@ void Vehicle::UpdateState() {
   const Eigen::Vector3d v_W = ToEigen(body_->getBaseVel());
   const Eigen::Vector3d omega_W = ToEigen(body_->getBaseOmega());
   VehicleState& s = state_;
-  s.t = t_;
+  s.t = static_cast<double>(steps_) * dt_;
   s.p_WB = ToEigen(body_->getBasePos());
   s.yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
   s.pitch = std::asin(std::clamp(-R_WB(2, 0), -1.0, 1.0));
@@ -379,7 +378,7 @@ void Vehicle::UpdateState() {
   s.v_B = R_WB.transpose() * v_W;
   s.omega_B = R_WB.transpose() * omega_W;
   const Eigen::Vector3d accel_W =
-      t_ > 0.0 ? Eigen::Vector3d((v_W - prev_v_W_) / dt_) : Eigen::Vector3d::Zero();
+      steps_ > 0 ? Eigen::Vector3d((v_W - prev_v_W_) / dt_) : Eigen::Vector3d::Zero();
   prev_v_W_ = v_W;
   s.specific_force_B = R_WB.transpose() * (accel_W + Eigen::Vector3d(0.0, 0.0, kGravity));
   // the horizontal frame H: yawed with the car, z up
@@ -419,7 +418,7 @@ std::uint64_t Vehicle::StateHash() const {
   const btVector3 p = body_->getBasePos(), v = body_->getBaseVel(), o = body_->getBaseOmega();
   const btQuaternion q = body_->getWorldToBaseRot();
   for (double x : {p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), o.x(), o.y(), o.z(), q.x(), q.y(),
-                   q.z(), q.w(), actuator_.angle(), t_}) {
+                   q.z(), q.w(), actuator_.angle(), static_cast<double>(steps_)}) {
     mix(x);
   }
   for (int w = 0; w < kWheels; ++w) {

@@ -44,7 +44,8 @@ class Vehicle {
   Vehicle(const Vehicle&) = delete;
   Vehicle& operator=(const Vehicle&) = delete;
 
-  // places the car and clears every internal state (actuator, TC/ABS, tyre deflections)
+  // places the car and clears every internal state (actuator, TC/ABS, tyre deflections); the
+  // simulated time goes on
   void Reset(const VehicleStart& start);
   void Step(const VehicleCommand& command);
 
@@ -103,7 +104,7 @@ class Vehicle {
   Eigen::Vector2d wind_W_ = Eigen::Vector2d::Zero();
   double aero_side_force_ = 0.0;
   Eigen::Vector3d prev_v_W_ = Eigen::Vector3d::Zero();
-  double t_ = 0.0;
+  long steps_ = 0;  // plant steps since construction
 
   VehicleState state_;
 };

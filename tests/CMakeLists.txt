@@ -13,4 +13,5 @@ function(teleopsim_add_test name)
 endfunction()
 
 add_subdirectory(physics)
+add_subdirectory(control)
 add_subdirectory(app)

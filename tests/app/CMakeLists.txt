@@ -1,7 +1,9 @@
 teleopsim_add_test(app_test
+  closed_loop_test.cpp
   config_test.cpp
   maneuver_command_test.cpp
   maneuver_test.cpp
+  run_command_test.cpp
   track_command_test.cpp
   vehicle_keys_test.cpp
   LIBS teleopsim_app)

@@ -1,0 +1,362 @@
+#include "app/closed_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <stdexcept>
+
+#include "control/delay_channel.h"
+#include "control/drivers.h"
+#include "control/gains_table.h"
+#include "control/kinematic_model.h"
+#include "physics/environment.h"
+#include "physics/vehicle.h"
+
+namespace teleopsim::app {
+
+const char* const kTimeseriesHeader =
+    "t,s,region,x,y,z,roll,pitch,yaw,v,steer_wheel_deg,road_wheel_deg,cte,heading_err,tau1,"
+    "tau2_transit,tau2_age,x_del,y_del,yaw_del,x_pred,y_pred,yaw_pred,x_ref,y_ref,yaw_ref,"
+    "wind_mps\n";
+
+namespace {
+
+using control::Command;
+using control::Pose2;
+using control::StateFrame;
+using physics::VehicleState;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kKmh = 1.0 / 3.6;
+constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
+// a message due at this step's time counts as arrived despite the rounding of t_send + delay
+constexpr double kArrivalSlack = 1e-9;  // s
+
+// independent, reproducible streams per purpose from the run's seed (splitmix64)
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+control::DelayModelConfig NoDelay() {
+  control::DelayModelConfig c;
+  c.kind = control::DelayKind::kConstant;
+  c.constant_s = 0.0;
+  return c;
+}
+
+// running sums of one region's metrics
+struct Accumulator {
+  double cte2_dt = 0.0, speed_dt = 0.0, time = 0.0, max_cte = 0.0, max_heading = 0.0;
+  void Add(double cte, double heading_err, double speed, double dt) {
+    cte2_dt += cte * cte * dt;
+    speed_dt += speed * dt;
+    time += dt;
+    max_cte = std::max(max_cte, std::abs(cte));
+    max_heading = std::max(max_heading, std::abs(heading_err));
+  }
+  RegionMetrics Finish(const std::string& name, bool reset) const {
+    RegionMetrics m;
+    m.region = name;
+    m.rms_cte_m = time > 0.0 ? std::sqrt(cte2_dt / time) : 0.0;
+    m.max_cte_m = max_cte;
+    m.max_heading_err_rad = max_heading;
+    m.time_s = time;
+    m.mean_speed_mps = time > 0.0 ? speed_dt / time : 0.0;
+    m.reset = reset;
+    return m;
+  }
+};
+
+class ClosedLoop {
+ public:
+  ClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
+             const RunSettings& settings, bool profile)
+      : track_(track),
+        params_(vehicle),
+        settings_(settings),
+        profile_(profile),
+        environment_(track),
+        vehicle_(vehicle, environment_, settings.dt),
+        downlink_(control::DelayModel(settings.mode.delayed ? settings.downlink : NoDelay(),
+                                      StreamSeed(settings.seed, 0))),
+        uplink_(control::DelayModel(settings.mode.delayed ? settings.uplink : NoDelay(),
+                                    StreamSeed(settings.seed, 1))),
+        smith_(SmithParams(settings, vehicle)),
+        speed_controller_(settings.speed),
+        lookahead_(settings.lookahead_k2_s, MaxRoadWheel(vehicle)),
+        stanley_(vehicle.cg_to_front_m, MaxRoadWheel(vehicle)),
+        v_ref_(settings.speed_kmh * kKmh),
+        gain_(Gain(settings)),
+        accumulators_(track.regions().size()),
+        region_reset_(track.regions().size(), false) {
+    if (settings.mode.driver == DriverKind::kReferencePose) {
+      throw std::invalid_argument("mode '" + std::string(settings.mode.name) +
+                                  "' is not available in this version");
+    }
+    end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
+    PlaceCar(0.0);
+  }
+
+  RunResult Run();
+
+ private:
+  static double MaxRoadWheel(const physics::VehicleParams& p) {
+    return p.steering.max_road_wheel_deg / kDeg;
+  }
+  static control::SmithPredictorParams SmithParams(const RunSettings& s,
+                                                   const physics::VehicleParams& p) {
+    control::SmithPredictorParams sp = s.smith;
+    // the nominal model: the car's nominal geometry and actuator, nothing of mu or wind
+    sp.model.wheelbase_m = p.wheelbase();
+    sp.model.cg_to_rear_m = p.cg_to_rear_m;
+    sp.model.steer_ratio = p.steering.ratio;
+    sp.model.steer_rate_limit_dps = p.steering.rate_limit_dps;
+    sp.model.max_road_wheel_rad = MaxRoadWheel(p);
+    sp.tau1_s = s.mode.delayed ? s.uplink.constant_s * s.uplink.scale : 0.0;
+    return sp;
+  }
+  static double Gain(const RunSettings& s) {
+    if (s.gain_override > 0.0)
+      return s.gain_override;
+    const bool lookahead = s.mode.driver == DriverKind::kLookahead;
+    return control::GainsTable::Load(lookahead ? s.lookahead_gains : s.stanley_gains)
+        .At(s.speed_kmh);
+  }
+
+  // puts the car on the centreline at s, aligned, at V_ref, and flushes every buffer
+  void PlaceCar(double s);
+  StateFrame Frame() const;
+  // the operator's three phases at one 30 Hz tick
+  const StateFrame& ReceiveFrame(double t);
+  double Operate(const StateFrame& frame, double t);
+  void SendCommand(double delta, double t);
+  void Record(double t, const physics::TrackProjection& proj);
+  // returns false when the run is over
+  bool CheckRegions(const physics::TrackProjection& proj);
+
+  const physics::Track& track_;
+  const physics::VehicleParams& params_;
+  const RunSettings& settings_;
+  const bool profile_;
+  physics::Environment environment_;
+  physics::Vehicle vehicle_;
+  control::DelayChannel<StateFrame> downlink_;
+  control::DelayChannel<Command> uplink_;
+  control::SmithPredictor smith_;
+  control::SpeedController speed_controller_;
+  control::LookaheadDriver lookahead_;
+  control::StanleyDriver stanley_;
+  const double v_ref_;
+  const double gain_;
+  double end_s_ = 0.0;
+
+  double s_hint_ = 0.0;
+  int furthest_region_ = 0;
+  std::vector<Accumulator> accumulators_;
+  std::vector<bool> region_reset_;
+  Accumulator lap_;
+  int resets_ = 0;
+
+  // what the operator last used, for the log
+  double tau2_transit_ = 0.0, tau2_age_ = 0.0;
+  Pose2 shown_;
+  Pose2 predicted_;
+  std::string csv_;
+  RunTiming timing_;
+};
+
+void ClosedLoop::PlaceCar(double s) {
+  const physics::CenterlinePoint c = track_.At(s);
+  vehicle_.Reset({.p_W = c.p_W, .yaw = c.heading, .speed = v_ref_});
+  s_hint_ = s;
+  // flush in-flight messages, then prime both links as at a run start
+  downlink_.Flush();
+  uplink_.Flush();
+  const StateFrame frame = Frame();
+  downlink_.Prime(frame);
+  uplink_.Prime(Command{frame.stamp, 0.0, v_ref_});
+  smith_.Reset(frame.stamp, {frame.X_WV, frame.speed, 0.0}, 0.0, v_ref_);
+  speed_controller_.Reset();
+  lookahead_.Reset(s);
+  stanley_.Reset(s);
+  shown_ = predicted_ = frame.X_WV;
+}
+
+StateFrame ClosedLoop::Frame() const {
+  const VehicleState& v = vehicle_.state();
+  return {v.t, {v.p_WB.x(), v.p_WB.y(), v.yaw}, v.v_B.x(), v.road_wheel};
+}
+
+const StateFrame& ClosedLoop::ReceiveFrame(double t) {
+  // never null: primed at every placement
+  const StateFrame* frame = downlink_.Receive(t + kArrivalSlack);
+  tau2_transit_ = downlink_.current_transit();
+  tau2_age_ = t - frame->stamp;  // the paper's tau2: the age of the frame in use
+  return *frame;
+}
+
+double ClosedLoop::Operate(const StateFrame& frame, double t) {
+  shown_ = frame.X_WV;
+  Pose2 pose = frame.X_WV;
+  if (settings_.mode.smith) {
+    predicted_ = smith_.Predict(frame, t);
+    pose = predicted_;
+  }
+  return settings_.mode.driver == DriverKind::kLookahead
+             ? lookahead_.Steer(track_, pose, frame.speed, gain_)
+             : stanley_.Steer(track_, pose, frame.speed, gain_);
+}
+
+void ClosedLoop::SendCommand(double delta, double t) {
+  uplink_.Send(Command{t, delta, v_ref_}, t);
+  if (settings_.mode.smith)
+    smith_.CommandSent(t, delta, v_ref_);
+}
+
+void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
+  const VehicleState& v = vehicle_.state();
+  const physics::CenterlinePoint c = track_.At(proj.s);
+  // the wind across the road, positive toward the road's left
+  const double wind = v.wind_W.dot(Eigen::Vector2d(-c.tangent_W.y(), c.tangent_W.x()));
+  char row[768];
+  int n = std::snprintf(row, sizeof row,
+                        "%.3f,%.4f,%s,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.5f,%.4f,%.5f,%.5f,%.6f,%.4f,"
+                        "%.4f,%.4f,",
+                        t, proj.s, track_.regions()[track_.RegionAt(proj.s)].name.c_str(),
+                        v.p_WB.x(), v.p_WB.y(), v.p_WB.z(), v.roll, v.pitch, v.yaw, v.v_B.x(),
+                        v.steer_wheel * kDeg, v.road_wheel * kDeg, proj.lateral_m,
+                        proj.heading_error, uplink_.current_transit(), tau2_transit_, tau2_age_);
+  auto pose = [&](bool has, const Pose2& p) {
+    n += has ? std::snprintf(row + n, sizeof row - n, "%.5f,%.5f,%.6f,", p.x, p.y, p.yaw)
+             : std::snprintf(row + n, sizeof row - n, ",,,");
+  };
+  pose(settings_.mode.delayed, shown_);
+  pose(settings_.mode.smith, predicted_);
+  pose(false, {});
+  std::snprintf(row + n, sizeof row - n, "%.3f\n", wind);
+  csv_ += row;
+}
+
+bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj) {
+  const int region = track_.RegionAt(proj.s);
+  const int last = static_cast<int>(track_.regions().size()) - 1;
+  const bool lost = std::abs(proj.lateral_m) > settings_.lost_cte_m;
+  int next = -1;  // the region to restart the car at, if any
+  if (region > furthest_region_ || lost) {
+    // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
+    const Accumulator& a = accumulators_[furthest_region_];
+    const bool exceeded = a.max_cte > settings_.reset_cte_m ||
+                          a.max_heading * kDeg > settings_.reset_heading_deg || lost;
+    if (exceeded) {
+      region_reset_[furthest_region_] = true;
+      next = furthest_region_ + 1;
+    }
+    furthest_region_ = std::max(furthest_region_, region);
+  }
+  if (next > last)
+    return false;  // the last region ended in a reset: the run is over
+  if (next >= 0) {
+    ++resets_;
+    furthest_region_ = next;
+    PlaceCar(track_.regions()[next].s_start);
+  }
+  return proj.s < end_s_ - kEndMargin;
+}
+
+RunResult ClosedLoop::Run() {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  auto phase_start = wall_start;
+  auto lap = [&](int phase) {
+    if (!profile_)
+      return;
+    const auto now = Clock::now();
+    timing_.phase_s[phase] += std::chrono::duration<double>(now - phase_start).count();
+    phase_start = now;
+  };
+  const double dt = settings_.dt;
+  const long steps = std::lround(settings_.max_time_s / dt);
+  const long steps_per_second = std::lround(1.0 / dt);
+  const auto record_every = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * dt)));
+  long operator_tick = 0;
+  bool finished = false;
+  csv_ = kTimeseriesHeader;
+  for (long n = 0; n < steps; ++n) {
+    const double t = static_cast<double>(n) * dt;
+    if (profile_)
+      phase_start = Clock::now();
+    // the 30 Hz blocks run at steps round(k / rate), an exact integer schedule
+    const bool operator_step =
+        n == (operator_tick * steps_per_second * 2 + std::lround(settings_.operator_rate_hz)) /
+                 (2 * std::lround(settings_.operator_rate_hz));
+    double delta = 0.0;
+    if (operator_step) {
+      ++operator_tick;
+      // sense: the vehicle's 30 Hz state sampler
+      downlink_.Send(Frame(), t);
+      lap(0);
+      // downlink: the newest frame that has arrived
+      const StateFrame& frame = ReceiveFrame(t);
+      lap(1);
+      // operator: the driver model on the pose it is shown
+      delta = Operate(frame, t);
+      lap(2);
+      // uplink: the command leaves; it acts tau1 later
+      SendCommand(delta, t);
+      lap(3);
+    }
+    // vehicle controller: the newest command that has arrived, and the speed loop
+    const Command* command = uplink_.Receive(t + kArrivalSlack);
+    const VehicleState& state = vehicle_.state();
+    const double accel = speed_controller_.Step(command->v_ref, state.v_B.x(), dt);
+    lap(4);
+    // plant: one 1 ms step of the car
+    vehicle_.Step({command->road_wheel * params_.steering.ratio, accel});
+    lap(5);
+    // record: metrics every step, a timeseries row at 100 Hz, the region and reset rules
+    const VehicleState& after = vehicle_.state();
+    const physics::TrackProjection proj =
+        track_.ProjectNear(after.p_WB.head<2>(), after.yaw, s_hint_);
+    s_hint_ = proj.s;
+    if ((n + 1) % record_every == 0)
+      Record(after.t, proj);
+    const int resets_before = resets_;
+    const bool more = CheckRegions(proj);
+    // a step that ended in a reset counts for no region: the car has been moved
+    if (resets_ == resets_before) {
+      const int region = track_.RegionAt(proj.s);
+      accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+      lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+    }
+    lap(6);
+    if (!more) {
+      finished = true;  // every region driven (the last one possibly ending in a reset)
+      break;
+    }
+  }
+  RunResult result;
+  for (std::size_t r = 0; r < track_.regions().size(); ++r) {
+    result.regions.push_back(accumulators_[r].Finish(track_.regions()[r].name, region_reset_[r]));
+  }
+  result.lap = lap_.Finish("lap", resets_ > 0);
+  result.resets = resets_;
+  result.finished = finished;
+  result.timeseries_csv = std::move(csv_);
+  timing_.sim_s = vehicle_.state().t;
+  timing_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  result.timing = timing_;
+  return result;
+}
+
+}  // namespace
+
+RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
+                        const RunSettings& settings, bool profile) {
+  return ClosedLoop(track, vehicle, settings, profile).Run();
+}
+
+}  // namespace teleopsim::app

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace teleopsim::app {
+
+// Each command registers its subcommand and returns the function that runs it once parsed.
+using CommandRunner = std::function<int()>;
+
+CommandRunner AddRunCommand(CLI::App& app);
+CommandRunner AddSweepCommand(CLI::App& app);
+CommandRunner AddTuneCommand(CLI::App& app);
+
+// creates `dir` and checks a file can be written there; throws with a clear message otherwise
+void RequireWritableDirectory(const std::filesystem::path& dir);
+
+}  // namespace teleopsim::app

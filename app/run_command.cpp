@@ -1,0 +1,100 @@
+#include <cmath>
+#include <cstdio>
+
+#include "app/closed_loop.h"
+#include "app/commands.h"
+#include "app/config_keys.h"
+#include "app/config_options.h"
+#include "app/run_keys.h"
+#include "app/run_output.h"
+#include "app/vehicle_keys.h"
+
+namespace teleopsim::app {
+
+void RequireWritableDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::filesystem::path probe = dir / ".teleopsim_write_test";
+  FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+  if (f == nullptr) {
+    throw std::runtime_error("output directory '" + dir.string() + "' is not writable" +
+                             (ec ? ": " + ec.message() : ""));
+  }
+  std::fclose(f);
+  std::filesystem::remove(probe, ec);
+}
+
+namespace {
+
+struct RunOptions {
+  ConfigOptions config;
+  std::string mode;
+  double speed_kmh = std::nan("");  // unset
+  long long seed = -1;
+  std::string track_file;
+  std::string vehicle_file;
+  std::filesystem::path out;
+  bool profile = false;
+};
+
+int Run(const RunOptions& o) {
+  std::vector<std::string> flags;
+  if (!o.mode.empty())
+    flags.push_back("run.mode=" + o.mode);
+  if (!std::isnan(o.speed_kmh))
+    flags.push_back("run.speed_kmh=" + std::to_string(o.speed_kmh));
+  if (o.seed >= 0)
+    flags.push_back("run.seed=" + std::to_string(o.seed));
+  if (!o.track_file.empty())
+    flags.push_back("track.file=" + o.track_file);
+  if (!o.vehicle_file.empty())
+    flags.push_back("vehicle.file=" + o.vehicle_file);
+  // everything is checked before any work starts
+  const Config config = o.config.Resolve(BuildSchema(), flags);
+  const RunSettings settings = RunSettingsFrom(config);
+  if (!settings.mode.available) {
+    throw std::runtime_error("mode '" + std::string(settings.mode.name) +
+                             "' is not available in this version (the SRPT modes need the NMPC); "
+                             "available: " +
+                             AvailableModeNames());
+  }
+  const physics::VehicleParams vehicle = VehicleParamsFrom(config);
+  const physics::Track track =
+      physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
+  RequireWritableDirectory(o.out);
+
+  const RunResult result = RunClosedLoop(track, vehicle, settings, o.profile);
+  const RunOutput output = DescribeRun(result, settings, track, vehicle.name);
+  WriteRunDirectory(o.out, output, result, config);
+  std::printf("%s at %g km/h, seed %llu: lap RMS cte %.3f m, max %.3f m, %d reset(s), %s\n",
+              settings.mode.name, settings.speed_kmh,
+              static_cast<unsigned long long>(settings.seed), result.lap.rms_cte_m,
+              result.lap.max_cte_m, result.resets, result.finished ? "finished" : "timed out");
+  std::printf("%.1f s simulated in %.2f s wall (%.0fx real time)\n", result.timing.sim_s,
+              result.timing.wall_s, result.timing.sim_s / std::max(result.timing.wall_s, 1e-9));
+  if (o.profile) {
+    for (int p = 0; p < RunTiming::kPhases; ++p) {
+      std::printf("  %-20s %8.3f s\n", RunTiming::kPhaseNames[p], result.timing.phase_s[p]);
+    }
+  }
+  std::printf("wrote %s\n", o.out.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddRunCommand(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "one closed-loop run of a mode over the track");
+  cmd->add_option("--mode", options->mode, "teleoperation mode: " + AvailableModeNames());
+  cmd->add_option("--speed", options->speed_kmh, "V_ref, km/h (0, 60]");
+  cmd->add_option("--seed", options->seed, "seed of the network delays");
+  options->config.AddTo(*cmd);
+  cmd->add_option("--track", options->track_file, "track file (same as --set track.file=FILE)");
+  cmd->add_option("--vehicle", options->vehicle_file, "vehicle file (--set vehicle.file=FILE)");
+  cmd->add_option("--out", options->out, "run directory")->required();
+  cmd->add_flag("--profile", options->profile, "time every phase of the loop (timing.json)");
+  return [cmd, options] { return *cmd ? Run(*options) : -1; };
+}
+
+}  // namespace teleopsim::app

@@ -1,0 +1,83 @@
+#include "app/run_output.h"
+
+#include <cstdio>
+
+#include "app/atomic_file.h"
+
+namespace teleopsim::app {
+
+std::string SourceRevision() {
+  const std::string command = std::string("git -C '") + TELEOPSIM_SOURCE_DIR +
+                              "' describe --always --dirty --abbrev=12 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr)
+    return "unknown";
+  char buffer[128] = {};
+  const bool ok = std::fgets(buffer, sizeof buffer, pipe) != nullptr;
+  pclose(pipe);
+  std::string revision = ok ? buffer : "unknown";
+  while (!revision.empty() && (revision.back() == '\n' || revision.back() == '\r')) {
+    revision.pop_back();
+  }
+  return revision.empty() ? "unknown" : revision;
+}
+
+namespace {
+
+nlohmann::ordered_json MetricsJson(const RegionMetrics& m) {
+  return {{"region", m.region},       {"rms_cte_m", m.rms_cte_m},
+          {"max_cte_m", m.max_cte_m}, {"max_heading_err_rad", m.max_heading_err_rad},
+          {"time_s", m.time_s},       {"mean_speed_mps", m.mean_speed_mps},
+          {"reset", m.reset}};
+}
+
+}  // namespace
+
+RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
+                      const physics::Track& track, const std::string& vehicle_name) {
+  RunOutput out;
+  nlohmann::ordered_json& s = out.summary;
+  s["mode"] = settings.mode.name;
+  s["speed_kmh"] = settings.speed_kmh;
+  s["seed"] = settings.seed;
+  s["track"] = track.def().name;
+  s["vehicle"] = vehicle_name;
+  s["finished"] = result.finished;
+  s["resets"] = result.resets;
+  s["sim_time_s"] = result.timing.sim_s;
+  s["lap"] = MetricsJson(result.lap);
+  s["regions"] = nlohmann::ordered_json::array();
+  out.regions_csv = "region,s_start,s_end,rms_cte_m,max_cte_m,time_s,mean_speed_mps,reset\n";
+  for (std::size_t i = 0; i < result.regions.size(); ++i) {
+    const RegionMetrics& m = result.regions[i];
+    s["regions"].push_back(MetricsJson(m));
+    char row[256];
+    std::snprintf(row, sizeof row, "%s,%.4f,%.4f,%.6f,%.6f,%.4f,%.5f,%d\n", m.region.c_str(),
+                  track.regions()[i].s_start, track.regions()[i].s_end, m.rms_cte_m, m.max_cte_m,
+                  m.time_s, m.mean_speed_mps, m.reset ? 1 : 0);
+    out.regions_csv += row;
+  }
+  s["versions"] = {{"teleopsim", TELEOPSIM_VERSION}, {"revision", SourceRevision()}};
+
+  out.timing["wall_s"] = result.timing.wall_s;
+  out.timing["sim_s"] = result.timing.sim_s;
+  out.timing["real_time_factor"] =
+      result.timing.wall_s > 0.0 ? result.timing.sim_s / result.timing.wall_s : 0.0;
+  nlohmann::ordered_json phases;
+  for (int p = 0; p < RunTiming::kPhases; ++p) {
+    phases[RunTiming::kPhaseNames[p]] = result.timing.phase_s[p];
+  }
+  out.timing["phase_s"] = phases;
+  return out;
+}
+
+void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
+                       const RunResult& result, const Config& config) {
+  config.WriteResolved(dir);
+  WriteFileAtomic(dir / "timeseries.csv", result.timeseries_csv);
+  WriteFileAtomic(dir / "regions.csv", output.regions_csv);
+  WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
+  WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
+}
+
+}  // namespace teleopsim::app

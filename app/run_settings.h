@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/delay_model.h"
+#include "control/smith_predictor.h"
+#include "control/speed_controller.h"
+
+namespace teleopsim::app {
+
+// The eight teleoperation modes of the paper (section IV), DESIGN.md section 2.
+enum class Mode {
+  kNoDelayLookahead,
+  kDelayLookahead,
+  kSmithLookahead,
+  kNoDelayStanley,
+  kDelayStanley,
+  kSmithStanley,
+  kNoDelaySrpt,
+  kDelaySrpt,
+};
+
+enum class DriverKind { kLookahead, kStanley, kReferencePose };
+
+struct ModeInfo {
+  Mode mode;
+  const char* name;  // as on the command line, e.g. "smith-lookahead"
+  DriverKind driver;
+  bool delayed;    // the network delays apply (otherwise tau1 = tau2 = 0)
+  bool smith;      // the operator sees the Smith-predicted pose
+  bool available;  // implemented in this version
+};
+
+const std::vector<ModeInfo>& Modes();
+// nullopt for an unknown name
+std::optional<ModeInfo> FindMode(std::string_view name);
+// the names of the modes that can run, comma separated (for messages)
+std::string AvailableModeNames();
+
+// Everything one closed-loop run needs besides the track and the car.
+struct RunSettings {
+  ModeInfo mode = Modes().front();
+  double speed_kmh = 26.0;  // V_ref
+  std::uint64_t seed = 1;   // network delay draws
+  double max_time_s = 300.0;
+  double dt = 1e-3;                // plant step, s
+  double operator_rate_hz = 30.0;  // sampler, driver and both links
+  double record_rate_hz = 100.0;   // timeseries rows
+  control::DelayModelConfig downlink = control::DelayModelConfig::PaperDownlink();
+  control::DelayModelConfig uplink = control::DelayModelConfig::PaperUplink();
+  double lookahead_k2_s = 0.9;            // look-ahead time k2
+  std::filesystem::path lookahead_gains;  // k1 per speed
+  std::filesystem::path stanley_gains;    // k per speed
+  double gain_override = 0.0;             // > 0: use this gain instead of the table (tuning)
+  control::SmithPredictorParams smith;
+  control::SpeedControllerParams speed;
+  double reset_cte_m = 2.5;  // a region past this is reset at its end
+  double reset_heading_deg = 60.0;
+  double lost_cte_m = 8.0;  // past this the region ends at once
+  double end_s = -1.0;      // < 0: the whole track; else stop at this arc length (tuning)
+};
+
+}  // namespace teleopsim::app

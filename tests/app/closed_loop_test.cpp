@@ -1,0 +1,133 @@
+// The closed loop of modes 1-6 on a short track: every mode finishes, runs are reproducible, the
+// seed changes the delays, and the reset rule fires exactly when it should.
+#include "app/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include "app/config_keys.h"
+#include "app/run_keys.h"
+#include "app/vehicle_keys.h"
+
+namespace teleopsim::app {
+namespace {
+
+const std::filesystem::path kData = TELEOPSIM_TEST_DATA_DIR;
+constexpr double kIce = 0.08;  // half the friction the curve of A needs at 20 km/h
+
+struct Fixture {
+  Config config = ResolveWithVehicle(BuildSchema(), std::nullopt, {});
+  physics::VehicleParams vehicle = VehicleParamsFrom(config);
+  physics::Track track = physics::Track::Load(kData / "short.toml");
+
+  RunSettings Settings(const std::string& mode, double speed_kmh, std::uint64_t seed) const {
+    RunSettings s = RunSettingsFrom(config);
+    s.mode = *FindMode(mode);
+    s.speed_kmh = speed_kmh;
+    s.seed = seed;
+    return s;
+  }
+};
+
+TEST(ClosedLoop, EveryAvailableModeFinishesTheTrack) {
+  const Fixture f;
+  for (const ModeInfo& m : Modes()) {
+    if (!m.available)
+      continue;
+    const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(m.name, 20.0, 1), false);
+    EXPECT_TRUE(r.finished) << m.name;
+    EXPECT_EQ(r.resets, 0) << m.name;
+    EXPECT_LT(r.lap.max_cte_m, 1.5) << m.name;
+    EXPECT_NEAR(r.lap.mean_speed_mps, 20.0 / 3.6, 0.5) << m.name;
+    ASSERT_EQ(r.regions.size(), 3u);
+    for (const RegionMetrics& region : r.regions)
+      EXPECT_GT(region.time_s, 1.0) << m.name;
+  }
+}
+
+TEST(ClosedLoop, SameSeedIsBitIdenticalOtherSeedChangesTheDelays) {
+  const Fixture f;
+  const RunResult a =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 7), false);
+  const RunResult b =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 7), false);
+  const RunResult c =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 8), false);
+  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
+  EXPECT_EQ(a.lap.rms_cte_m, b.lap.rms_cte_m);
+  EXPECT_NE(a.timeseries_csv, c.timeseries_csv);
+}
+
+TEST(ClosedLoop, NoDelayModesSeeNoDelay) {
+  const Fixture f;
+  const RunResult r =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("nodelay-stanley", 20, 1), false);
+  // the tau columns (15-17) are zero in every row
+  std::istringstream rows(r.timeseries_csv);
+  std::string line;
+  std::getline(rows, line);
+  int checked = 0;
+  while (std::getline(rows, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');)
+      cells.push_back(cell);
+    ASSERT_GE(cells.size(), 17u);
+    EXPECT_DOUBLE_EQ(std::stod(cells[14]), 0.0);
+    EXPECT_DOUBLE_EQ(std::stod(cells[15]), 0.0);
+    EXPECT_DOUBLE_EQ(std::stod(cells[16]), 0.0);
+    EXPECT_TRUE(cells[17].empty()) << "no delayed pose in a no-delay mode";
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ClosedLoop, DelayModesLogTransitAndAge) {
+  const Fixture f;
+  const RunResult r =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("delay-lookahead", 20, 3), false);
+  std::istringstream rows(r.timeseries_csv);
+  std::string line;
+  std::getline(rows, line);
+  double min_transit = 1.0, max_transit = 0.0, max_age = 0.0;
+  for (int i = 0; std::getline(rows, line); ++i) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');)
+      cells.push_back(cell);
+    if (i < 50)
+      continue;  // past the primed start
+    EXPECT_NEAR(std::stod(cells[14]), 0.060, 1e-9) << "uplink tau1";
+    const double transit = std::stod(cells[15]), age = std::stod(cells[16]);
+    min_transit = std::min(min_transit, transit);
+    max_transit = std::max(max_transit, transit);
+    max_age = std::max(max_age, age);
+    EXPECT_GE(age, transit - 1e-9) << "a frame is at least as old as its transit";
+  }
+  EXPECT_GE(min_transit, 0.169 - 1e-6);
+  EXPECT_LE(max_transit, 0.300 + 1e-6);
+  EXPECT_LE(max_age, 0.300 + 1.0 / 30.0 + 1e-6);
+}
+
+TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
+  const Fixture f;
+  // ice on the curve of A: the car slides wide off the road; B and C have their normal grip
+  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
+  for (int seg : {1, 2, 3})
+    def.segments[seg].mu = kIce;
+  const physics::Track icy(def);
+  const RunSettings s = f.Settings("delay-lookahead", 20, 1);
+  const RunResult r = RunClosedLoop(icy, f.vehicle, s, false);
+  EXPECT_GT(r.regions[0].max_cte_m, s.reset_cte_m);
+  EXPECT_EQ(r.resets, 1);
+  EXPECT_TRUE(r.regions[0].reset);
+  EXPECT_FALSE(r.regions[1].reset);
+  EXPECT_FALSE(r.regions[2].reset);
+  EXPECT_TRUE(r.finished);
+  // after the reset B starts from its start on the centreline: a calm, normal region
+  EXPECT_LT(r.regions[1].max_cte_m, 1.0);
+  // and without the gust the same run has no reset at all
+  EXPECT_EQ(RunClosedLoop(f.track, f.vehicle, s, false).resets, 0);
+}
+
+}  // namespace
+}  // namespace teleopsim::app

@@ -1,0 +1,5 @@
+teleopsim_add_test(control_test
+  delay_test.cpp
+  drivers_test.cpp
+  smith_predictor_test.cpp
+  LIBS teleopsim_control)
