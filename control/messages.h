@@ -20,8 +20,9 @@ struct StateFrame {
 // Uplink, operator -> vehicle, 30 Hz. Modes 1-6 send a road-wheel angle; SRPT a reference pose.
 struct Command {
   double stamp = 0.0;       // creation time at the control station, s
-  double road_wheel = 0.0;  // road-wheel steering angle command, rad
+  double road_wheel = 0.0;  // road-wheel steering angle command, rad (modes 1-6)
   double v_ref = 0.0;       // speed limit / reference, m/s
+  Pose2 X_WR;               // reference pose in W (SRPT)
 };
 
 }  // namespace teleopsim::control
