@@ -178,7 +178,7 @@ void ClosedLoop::PlaceCar(double s) {
   uplink_.Flush();
   const StateFrame frame = Frame();
   downlink_.Prime(frame);
-  uplink_.Prime(Command{frame.stamp, 0.0, v_ref_});
+  uplink_.Prime(Command{frame.stamp, 0.0, v_ref_, frame.X_WV});
   smith_.Reset(frame.stamp, {frame.X_WV, frame.speed, 0.0}, 0.0, v_ref_);
   speed_controller_.Reset();
   lookahead_.Reset(s);
@@ -212,7 +212,7 @@ double ClosedLoop::Operate(const StateFrame& frame, double t) {
 }
 
 void ClosedLoop::SendCommand(double delta, double t) {
-  uplink_.Send(Command{t, delta, v_ref_}, t);
+  uplink_.Send(Command{t, delta, v_ref_, {}}, t);
   if (settings_.mode.smith)
     smith_.CommandSent(t, delta, v_ref_);
 }

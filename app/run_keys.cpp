@@ -3,43 +3,10 @@
 #include <string>
 
 #include "app/config_keys.h"
+#include "app/float_keys.h"
 
 namespace teleopsim::app {
 namespace {
-
-// a float key bound to a member of a settings struct S
-template <class S>
-struct FloatKey {
-  const char* name;
-  double S::*member;
-  const char* unit;
-  double min;
-  double max;
-  bool min_exclusive;
-  const char* help;
-};
-
-template <class S>
-void AddFloats(ConfigSchema& schema, const std::string& prefix, const S& defaults,
-               std::initializer_list<FloatKey<S>> keys) {
-  for (const FloatKey<S>& k : keys) {
-    schema.Add({.name = prefix + k.name,
-                .type = ConfigType::kFloat,
-                .default_value = defaults.*k.member,
-                .unit = k.unit,
-                .min = k.min,
-                .max = k.max,
-                .min_exclusive = k.min_exclusive,
-                .help = k.help});
-  }
-}
-
-template <class S>
-void ReadFloats(const Config& config, const std::string& prefix, S* out,
-                std::initializer_list<FloatKey<S>> keys) {
-  for (const FloatKey<S>& k : keys)
-    out->*k.member = config.GetFloat(prefix + k.name);
-}
 
 using control::DelayModelConfig;
 const std::initializer_list<FloatKey<DelayModelConfig>> kDelayFloats = {
@@ -98,7 +65,7 @@ void AddRunKeys(ConfigSchema& schema) {
               .min = 0.0,
               .max = 4.0e18,
               .help = "seed of the network delay draws"});
-  AddFloats(schema, "", d, kRunFloats);
+  AddFloatKeys(schema, "", d, kRunFloats);
   schema.Add({.name = "operator.rate_hz",
               .type = ConfigType::kInt,
               .default_value = static_cast<std::int64_t>(d.operator_rate_hz),
@@ -123,7 +90,7 @@ void AddRunKeys(ConfigSchema& schema) {
                                                                                     : "constant"),
          .choices = {"constant", "gev", "trace"},
          .help = "delay model of the link"});
-    AddFloats(schema, link, defaults, kDelayFloats);
+    AddFloatKeys(schema, link, defaults, kDelayFloats);
     schema.Add({.name = std::string(link) + "trace_file",
                 .type = ConfigType::kPath,
                 .default_value = std::string(),
@@ -148,14 +115,14 @@ void AddRunKeys(ConfigSchema& schema) {
               .type = ConfigType::kBool,
               .default_value = d.smith.reinitialise,
               .help = "re-initialise the model from each frame instead of free running"});
-  AddFloats(schema, "speed_controller.", d.speed, kSpeedFloats);
+  AddFloatKeys(schema, "speed_controller.", d.speed, kSpeedFloats);
 }
 
 RunSettings RunSettingsFrom(const Config& config) {
   RunSettings s;
   s.mode = *FindMode(config.GetString("run.mode"));
   s.seed = static_cast<std::uint64_t>(config.GetInt("run.seed"));
-  ReadFloats(config, "", &s, kRunFloats);
+  ReadFloatKeys(config, "", &s, kRunFloats);
   s.dt = config.GetFloat("plant.dt_s");
   s.operator_rate_hz = static_cast<double>(config.GetInt("operator.rate_hz"));
   s.record_rate_hz = static_cast<double>(config.GetInt("record.rate_hz"));
@@ -165,14 +132,14 @@ RunSettings RunSettingsFrom(const Config& config) {
     out->kind = kind == "gev"     ? control::DelayKind::kGev
                 : kind == "trace" ? control::DelayKind::kTrace
                                   : control::DelayKind::kConstant;
-    ReadFloats(config, link, out, kDelayFloats);
+    ReadFloatKeys(config, link, out, kDelayFloats);
     out->trace_file = config.GetPath(std::string(link) + "trace_file");
   }
   s.lookahead_gains = config.GetPath("driver.lookahead.gains_file");
   s.stanley_gains = config.GetPath("driver.stanley.gains_file");
   s.smith.model_dt_s = config.GetFloat("smith.model_dt_s");
   s.smith.reinitialise = config.GetBool("smith.reinitialise");
-  ReadFloats(config, "speed_controller.", &s.speed, kSpeedFloats);
+  ReadFloatKeys(config, "speed_controller.", &s.speed, kSpeedFloats);
   return s;
 }
 

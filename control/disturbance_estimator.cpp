@@ -14,7 +14,8 @@ void DisturbanceEstimator::Update(double speed, double lateral_velocity, double 
   const double weight = std::clamp(speed / params_.min_speed_mps, 0.0, 1.0);
   const double alpha = dt / (params_.time_constant_s + dt);
   yaw_rate_offset_ += alpha * (weight * (yaw_rate - r_kin) - yaw_rate_offset_);
-  lateral_velocity_offset_ += alpha * (weight * (lateral_velocity - vy_kin) - lateral_velocity_offset_);
+  lateral_velocity_offset_ +=
+      alpha * (weight * (lateral_velocity - vy_kin) - lateral_velocity_offset_);
 }
 
 }  // namespace teleopsim::control

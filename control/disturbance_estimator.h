@@ -22,8 +22,7 @@ class DisturbanceEstimator {
  public:
   explicit DisturbanceEstimator(const DisturbanceEstimatorParams& params) : params_(params) {}
 
-  void Update(double speed, double lateral_velocity, double yaw_rate, double road_wheel,
-              double dt);
+  void Update(double speed, double lateral_velocity, double yaw_rate, double road_wheel, double dt);
   void Reset() { yaw_rate_offset_ = lateral_velocity_offset_ = 0.0; }
   double yaw_rate_offset() const { return yaw_rate_offset_; }
   double lateral_velocity_offset() const { return lateral_velocity_offset_; }

@@ -12,6 +12,23 @@ namespace teleopsim::app {
 namespace {
 
 const std::filesystem::path kData = TELEOPSIM_TEST_DATA_DIR;
+
+// the cells of every row after the header
+std::vector<std::vector<std::string>> Rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string>& cells = rows.emplace_back();
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');)
+      cells.push_back(cell);
+    if (!line.empty() && line.back() == ',')
+      cells.emplace_back();
+  }
+  return rows;
+}
 constexpr double kIce = 0.08;  // half the friction the curve of A needs at 20 km/h
 
 struct Fixture {

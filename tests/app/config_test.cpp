@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "app/config_schema.h"
-#include "tests/app/temp_dir_test.h"
+#include "tests/temp_dir_test.h"
 
 namespace teleopsim::app {
 namespace {
@@ -83,13 +83,13 @@ ConfigSchema TestSchema() {
 class ConfigTest : public testing_files::TempDirTest {
  protected:
   Config ResolveFile(const std::string& content, const std::vector<std::string>& sets = {}) {
-    return Config::Resolve(schema_, WriteToml("scenario.toml", content), sets);
+    return Config::Resolve(schema_, WriteFile("scenario.toml", content), sets);
   }
 
   // The ConfigError message of resolving `content` (and `sets`); fails the test if none.
   std::string FileError(const std::string& content, const std::vector<std::string>& sets = {}) {
     SCOPED_TRACE("scenario file:\n" + content);
-    return LayerError({{WriteToml("scenario.toml", content), ""}}, sets);
+    return LayerError({{WriteFile("scenario.toml", content), ""}}, sets);
   }
 
   std::string SetError(const std::vector<std::string>& sets) {
@@ -319,7 +319,7 @@ TEST_F(ConfigTest, ListParsingInSet) {
 
 TEST_F(ConfigTest, RelativePathInFileResolvesAgainstFileDirectory) {
   const fs::path file =
-      WriteToml("scenarios/city/run.toml", "track.file = \"../tracks/./ring.toml\"\n");
+      WriteFile("scenarios/city/run.toml", "track.file = \"../tracks/./ring.toml\"\n");
   const Config config = Config::Resolve(schema_, file, {});
   EXPECT_EQ(config.GetPath("track.file"), (dir_ / "scenarios/tracks/ring.toml").lexically_normal());
   EXPECT_TRUE(config.GetPath("track.file").is_absolute());
@@ -361,7 +361,7 @@ TEST_F(ConfigTest, ToTomlRoundTripsExactly) {
   EXPECT_THAT(toml, HasSubstr("ratio = 2.0"));
   EXPECT_THAT(toml, HasSubstr("dt = 1e-07"));
 
-  const fs::path file = WriteToml("again/resolved.toml", toml);
+  const fs::path file = WriteFile("again/resolved.toml", toml);
   const Config reread = Config::Resolve(schema_, file, {});
   EXPECT_TRUE(reread == original) << toml;
   EXPECT_EQ(reread.GetFloat("dt"), 1e-7);
@@ -459,8 +459,8 @@ TEST_F(ConfigTest, ConfigOutlivesItsSchema) {
 // ---- layered resolution ----
 
 TEST_F(ConfigTest, PrefixedLayerKeysAreRelativeToThePrefix) {
-  const fs::path steer = WriteToml("steer.toml", "ratio = 12.0\nspeeds_kmh = [1, 2]\n");
-  const fs::path vehicle = WriteToml("car.toml", "mass = 900.0\n");
+  const fs::path steer = WriteFile("steer.toml", "ratio = 12.0\nspeeds_kmh = [1, 2]\n");
+  const fs::path vehicle = WriteFile("car.toml", "mass = 900.0\n");
   const Config config = Config::Resolve(schema_, {{steer, "steer_rate"}, {vehicle, "vehicle"}}, {});
   EXPECT_EQ(config.GetFloat("steer_rate.ratio"), 12.0);
   EXPECT_THAT(config.GetFloatList("steer_rate.speeds_kmh"), ElementsAre(1.0, 2.0));
@@ -470,9 +470,9 @@ TEST_F(ConfigTest, PrefixedLayerKeysAreRelativeToThePrefix) {
 }
 
 TEST_F(ConfigTest, LaterLayersOverrideEarlierOnesAndSetsOverrideAll) {
-  const fs::path car = WriteToml("car.toml", "mass = 900.0\n");
+  const fs::path car = WriteFile("car.toml", "mass = 900.0\n");
   const fs::path scenario =
-      WriteToml("scenario.toml", "sim.threads = 2\n[vehicle]\nmass = 1000.0\n");
+      WriteFile("scenario.toml", "sim.threads = 2\n[vehicle]\nmass = 1000.0\n");
   const std::vector<ConfigLayer> car_first{{car, "vehicle"}, {scenario, ""}};
   EXPECT_EQ(Config::Resolve(schema_, car_first, {}).GetFloat("vehicle.mass"), 1000.0);
   EXPECT_EQ(
@@ -490,7 +490,7 @@ TEST_F(ConfigTest, LaterLayersOverrideEarlierOnesAndSetsOverrideAll) {
 
 TEST_F(ConfigTest, PrefixedLayerErrorsNameFileAndFullKey) {
   auto error = [&](const std::string& content) {
-    return LayerError({{WriteToml("car.toml", content), "vehicle"}});
+    return LayerError({{WriteFile("car.toml", content), "vehicle"}});
   };
   const std::string car = (dir_ / "car.toml").string();
   EXPECT_THAT(error("\nmass = 50.0\n"),
@@ -513,12 +513,12 @@ TEST_F(ConfigTest, PrefixedLayerErrorsNameFileAndFullKey) {
 }
 
 TEST_F(ConfigTest, PrefixedLayerMayNotSetItsFileKey) {
-  const fs::path file = WriteToml("track.toml", "file = \"other.toml\"\n");
+  const fs::path file = WriteFile("track.toml", "file = \"other.toml\"\n");
   EXPECT_THAT(
       LayerError({{file, "track"}}),
       HasSubstr(file.string() + ": line 1: key 'track.file' cannot be set in the file it selects"));
   // An absolute layer may set it.
-  const fs::path scenario = WriteToml("s.toml", "track.file = \"/t.toml\"\n");
+  const fs::path scenario = WriteFile("s.toml", "track.file = \"/t.toml\"\n");
   EXPECT_EQ(Config::Resolve(schema_, {{scenario, ""}}, {}).GetPath("track.file"), "/t.toml");
 }
 

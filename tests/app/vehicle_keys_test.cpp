@@ -17,7 +17,7 @@
 #include "app/config.h"
 #include "app/config_keys.h"
 #include "physics/vehicle_params.h"
-#include "tests/app/temp_dir_test.h"
+#include "tests/temp_dir_test.h"
 
 namespace teleopsim::app {
 namespace {
@@ -199,7 +199,7 @@ class VehicleKeysTest : public testing_files::TempDirTest {
 
   // The error of resolving with `content` as the vehicle file.
   std::string VehicleFileError(const std::string& content) const {
-    return Error(std::nullopt, {"vehicle.file=" + WriteToml("car.toml", content).string()});
+    return Error(std::nullopt, {"vehicle.file=" + WriteFile("car.toml", content).string()});
   }
 
   fs::path VehicleFile() const { return dir_ / "car.toml"; }
@@ -299,11 +299,11 @@ TEST_F(VehicleKeysTest, CompactDiffersInMassGeometryInertiaAndSuspension) {
 }
 
 TEST_F(VehicleKeysTest, ScenarioOverridesVehicleFileAndSetOverridesBoth) {
-  WriteToml("vehicles/car.toml",
+  WriteFile("vehicles/car.toml",
             "name = \"car\"\nmass_kg = 1681.0\n[front]\nspring_rate_npm = 20e3\n"
             "damping_bump_nspm = 1.1e3\n");
   // The scenario names the vehicle file relative to itself and overrides one of its keys.
-  const fs::path scenario = WriteToml("scenario.toml",
+  const fs::path scenario = WriteFile("scenario.toml",
                                       "[vehicle]\nfile = \"vehicles/car.toml\"\n"
                                       "[vehicle.front]\nspring_rate_npm = 21e3\n");
   const Config config = ResolveWithVehicle(schema_, scenario, {});
@@ -393,7 +393,7 @@ TEST_F(VehicleKeysTest, ResolvedTomlRepeatsTheRun) {
       schema_, std::nullopt,
       {"vehicle.file=" + Asset("compact.toml").string(), "vehicle.front.spring_rate_npm=23456.7",
        "vehicle.powertrain.abs=false", "vehicle.aero.c_yaw=0,0.1,0.1,0.1,0.1,0.1,0.1,0.1,1e-7"});
-  const fs::path resolved = WriteToml("run/config.resolved.toml", original.ToToml());
+  const fs::path resolved = WriteFile("run/config.resolved.toml", original.ToToml());
   const Config again = ResolveWithVehicle(schema_, resolved, {});
   EXPECT_TRUE(again == original);
   EXPECT_THAT(DifferingKeys(VehicleParamsFrom(again), VehicleParamsFrom(original)), ElementsAre());

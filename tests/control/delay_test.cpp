@@ -15,6 +15,7 @@
 #include "control/delay_channel.h"
 #include "control/delay_model.h"
 #include "control/messages.h"
+#include "tests/temp_dir_test.h"
 
 namespace teleopsim::control {
 namespace {
@@ -76,25 +77,7 @@ StateFrame MakeFrame(double stamp) {
 }
 
 // A fresh directory per test for trace files written on the fly.
-class TraceFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() / "teleopsim_tests" /
-           (std::string(info->test_suite_name()) + "." + info->name());
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
-  std::filesystem::path Write(const std::string& name, const std::string& content) const {
-    const std::filesystem::path path = dir_ / name;
-    std::ofstream(path) << content;
-    return path;
-  }
-
-  std::filesystem::path dir_;
-};
+using TraceFileTest = testing_files::TempDirTest;
 using DelayTraceFile = TraceFileTest;
 using DelayChannelReorder = TraceFileTest;
 
@@ -297,7 +280,7 @@ TEST_F(DelayTraceFile, BadFilesNameFileAndLine) {
       {"empty.csv", "# nothing\ndelay_s\n\n", "empty.csv: delay trace has no delays"},
   };
   for (const BadFile& b : bad) {
-    const std::filesystem::path file = Write(b.name, b.content);
+    const std::filesystem::path file = WriteFile(b.name, b.content);
     try {
       DelayModel model(Trace(file), 1);
       ADD_FAILURE() << b.name << " loaded";
@@ -356,7 +339,7 @@ TEST(DelayChannel, LostMessagesLeaveTheOthersDelaysUnchanged) {
 }
 
 TEST_F(DelayChannelReorder, AnOlderLatePacketNeverReplacesANewerOne) {
-  const DelayModel model(Trace(Write("reorder.csv", "delay_s\n0.25\n0.05\n")), 0);
+  const DelayModel model(Trace(WriteFile("reorder.csv", "delay_s\n0.25\n0.05\n")), 0);
   ASSERT_EQ(DelayModel(model).Sample(), 0.25) << "seed 0 must start this trace at 0.25";
   DelayChannel<StateFrame> downlink(model);
   downlink.Send(MakeFrame(0.0), 0.0);            // arrives at 0.25
@@ -383,7 +366,7 @@ TEST_F(DelayChannelReorder, AnOlderLatePacketNeverReplacesANewerOne) {
 
 TEST_F(DelayChannelReorder, OvertakenPacketsArrivingInOneReceiveKeepTheNewest) {
   DelayChannel<StateFrame> downlink(
-      DelayModel(Trace(Write("reorder.csv", "delay_s\n0.25\n0.05\n")), 0));
+      DelayModel(Trace(WriteFile("reorder.csv", "delay_s\n0.25\n0.05\n")), 0));
   downlink.Send(MakeFrame(0.0), 0.0);            // arrives at 0.25
   downlink.Send(MakeFrame(1.0 / 30), 1.0 / 30);  // arrives at 0.083
   const StateFrame* frame = downlink.Receive(0.3);

@@ -21,7 +21,7 @@ class TempDirTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // writes `content` to dir/name (creating subdirectories) and returns the path
-  std::filesystem::path WriteToml(const std::string& name, const std::string& content) const {
+  std::filesystem::path WriteFile(const std::string& name, const std::string& content) const {
     const std::filesystem::path path = dir_ / name;
     std::filesystem::create_directories(path.parent_path());
     std::ofstream(path) << content;
