@@ -79,15 +79,8 @@ TEST(ClosedLoop, NoDelayModesSeeNoDelay) {
   const RunResult r =
       RunClosedLoop(f.track, f.vehicle, f.Settings("nodelay-stanley", 20, 1), false);
   // the tau columns (15-17) are zero in every row
-  std::istringstream rows(r.timeseries_csv);
-  std::string line;
-  std::getline(rows, line);
   int checked = 0;
-  while (std::getline(rows, line)) {
-    std::vector<std::string> cells;
-    std::stringstream cs(line);
-    for (std::string cell; std::getline(cs, cell, ',');)
-      cells.push_back(cell);
+  for (const auto& cells : Rows(r.timeseries_csv)) {
     ASSERT_GE(cells.size(), 17u);
     EXPECT_DOUBLE_EQ(std::stod(cells[14]), 0.0);
     EXPECT_DOUBLE_EQ(std::stod(cells[15]), 0.0);
@@ -102,17 +95,10 @@ TEST(ClosedLoop, DelayModesLogTransitAndAge) {
   const Fixture f;
   const RunResult r =
       RunClosedLoop(f.track, f.vehicle, f.Settings("delay-lookahead", 20, 3), false);
-  std::istringstream rows(r.timeseries_csv);
-  std::string line;
-  std::getline(rows, line);
   double min_transit = 1.0, max_transit = 0.0, max_age = 0.0;
-  for (int i = 0; std::getline(rows, line); ++i) {
-    std::vector<std::string> cells;
-    std::stringstream cs(line);
-    for (std::string cell; std::getline(cs, cell, ',');)
-      cells.push_back(cell);
-    if (i < 50)
-      continue;  // past the primed start
+  const auto rows = Rows(r.timeseries_csv);
+  for (std::size_t i = 50; i < rows.size(); ++i) {  // past the primed start
+    const auto& cells = rows[i];
     EXPECT_NEAR(std::stod(cells[14]), 0.060, 1e-9) << "uplink tau1";
     const double transit = std::stod(cells[15]), age = std::stod(cells[16]);
     min_transit = std::min(min_transit, transit);
