@@ -4,12 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "control/delay_channel.h"
 #include "control/drivers.h"
 #include "control/gains_table.h"
 #include "control/kinematic_model.h"
+#include "control/reference_pose_decider.h"
+#include "control/srpt_controller.h"
 #include "physics/environment.h"
 #include "physics/vehicle.h"
 
@@ -74,8 +77,9 @@ struct Accumulator {
 class ClosedLoop {
  public:
   ClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-             const RunSettings& settings, bool profile)
+             const RunSettings& settings, bool profile, const FrameHook& frames)
       : track_(track),
+        frames_(frames),
         params_(vehicle),
         settings_(settings),
         profile_(profile),
@@ -89,14 +93,13 @@ class ClosedLoop {
         speed_controller_(settings.speed),
         lookahead_(settings.lookahead_k2_s, MaxRoadWheel(vehicle)),
         stanley_(vehicle.cg_to_front_m, MaxRoadWheel(vehicle)),
+        decider_(settings.decider_horizon_s, vehicle.cg_to_front_m),
         v_ref_(settings.speed_kmh * kKmh),
         gain_(Gain(settings)),
         accumulators_(track.regions().size()),
         region_reset_(track.regions().size(), false) {
-    if (settings.mode.driver == DriverKind::kReferencePose) {
-      throw std::invalid_argument("mode '" + std::string(settings.mode.name) +
-                                  "' is not available in this version");
-    }
+    if (srpt())
+      srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
     end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
   }
@@ -119,7 +122,20 @@ class ClosedLoop {
     sp.tau1_s = s.mode.delayed ? s.uplink.constant_s * s.uplink.scale : 0.0;
     return sp;
   }
+  static control::SrptControllerParams SrptParams(const RunSettings& s,
+                                                  const physics::VehicleParams& p) {
+    control::SrptControllerParams sp = s.srpt;
+    // the NMPC knows the car's nominal geometry and its actuator limit
+    sp.nmpc.wheelbase_m = sp.estimator.wheelbase_m = p.wheelbase();
+    sp.nmpc.cg_to_rear_m = sp.estimator.cg_to_rear_m = p.cg_to_rear_m;
+    sp.nmpc.max_road_wheel_rad = MaxRoadWheel(p);
+    sp.steer_ratio = p.steering.ratio;
+    sp.nmpc.max_steer_rate_radps = p.steering.rate_limit_dps / kDeg / p.steering.ratio;
+    return sp;
+  }
   static double Gain(const RunSettings& s) {
+    if (s.mode.driver == DriverKind::kReferencePose)
+      return 0.0;
     if (s.gain_override > 0.0)
       return s.gain_override;
     const bool lookahead = s.mode.driver == DriverKind::kLookahead;
@@ -130,15 +146,23 @@ class ClosedLoop {
   // puts the car on the centreline at s, aligned, at V_ref, and flushes every buffer
   void PlaceCar(double s);
   StateFrame Frame() const;
+  bool srpt() const { return settings_.mode.driver == DriverKind::kReferencePose; }
   // the operator's three phases at one 30 Hz tick
   const StateFrame& ReceiveFrame(double t);
-  double Operate(const StateFrame& frame, double t);
-  void SendCommand(double delta, double t);
+  Command Operate(const StateFrame& frame, double t);
+  void SendCommand(const Command& command, double t);
+  // the vehicle controller: steering-wheel angle and acceleration request for this step
+  physics::VehicleCommand ControlVehicle(const Command& command, double t);
+  void RecordSolve(double t, const control::NmpcOutput& solve);
   void Record(double t, const physics::TrackProjection& proj);
+  void EmitFrame(double t, const physics::TrackProjection& proj);
   // returns false when the run is over
   bool CheckRegions(const physics::TrackProjection& proj);
 
   const physics::Track& track_;
+  const FrameHook& frames_;
+  long next_frame_ = 0;
+  std::vector<control::Pose2> nmpc_path_;  // the latest solve's, for frames
   const physics::VehicleParams& params_;
   const RunSettings& settings_;
   const bool profile_;
@@ -150,6 +174,8 @@ class ClosedLoop {
   control::SpeedController speed_controller_;
   control::LookaheadDriver lookahead_;
   control::StanleyDriver stanley_;
+  control::ReferencePoseDecider decider_;
+  std::optional<control::SrptController> srpt_;
   const double v_ref_;
   const double gain_;
   double end_s_ = 0.0;
@@ -165,7 +191,10 @@ class ClosedLoop {
   double tau2_transit_ = 0.0, tau2_age_ = 0.0;
   Pose2 shown_;
   Pose2 predicted_;
+  Pose2 reference_;  // the reference pose the vehicle tracks
   std::string csv_;
+  std::string nmpc_csv_;
+  std::vector<double> solve_ms_;
   RunTiming timing_;
 };
 
@@ -183,7 +212,10 @@ void ClosedLoop::PlaceCar(double s) {
   speed_controller_.Reset();
   lookahead_.Reset(s);
   stanley_.Reset(s);
-  shown_ = predicted_ = frame.X_WV;
+  decider_.Reset(s);
+  if (srpt_)
+    srpt_->Reset();
+  shown_ = predicted_ = reference_ = frame.X_WV;
 }
 
 StateFrame ClosedLoop::Frame() const {
@@ -199,22 +231,63 @@ const StateFrame& ClosedLoop::ReceiveFrame(double t) {
   return *frame;
 }
 
-double ClosedLoop::Operate(const StateFrame& frame, double t) {
+Command ClosedLoop::Operate(const StateFrame& frame, double t) {
   shown_ = frame.X_WV;
+  Command command{t, 0.0, v_ref_, {}};
+  if (srpt()) {
+    // the round trip the operator knows: the constant uplink plus the frame's age
+    const double tau = (settings_.mode.delayed ? smith_.params().tau1_s : 0.0) + tau2_age_;
+    command.X_WR = decider_.Decide(track_, frame.X_WV, frame.speed, tau);
+    return command;
+  }
   Pose2 pose = frame.X_WV;
   if (settings_.mode.smith) {
     predicted_ = smith_.Predict(frame, t);
     pose = predicted_;
   }
-  return settings_.mode.driver == DriverKind::kLookahead
-             ? lookahead_.Steer(track_, pose, frame.speed, gain_)
-             : stanley_.Steer(track_, pose, frame.speed, gain_);
+  command.road_wheel = settings_.mode.driver == DriverKind::kLookahead
+                           ? lookahead_.Steer(track_, pose, frame.speed, gain_)
+                           : stanley_.Steer(track_, pose, frame.speed, gain_);
+  return command;
 }
 
-void ClosedLoop::SendCommand(double delta, double t) {
-  uplink_.Send(Command{t, delta, v_ref_, {}}, t);
+void ClosedLoop::SendCommand(const Command& command, double t) {
+  uplink_.Send(command, t);
   if (settings_.mode.smith)
-    smith_.CommandSent(t, delta, v_ref_);
+    smith_.CommandSent(t, command.road_wheel, command.v_ref);
+}
+
+physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, double t) {
+  const VehicleState& state = vehicle_.state();
+  if (srpt_) {
+    reference_ = command.X_WR;
+    const control::SrptController::Output out = srpt_->Step(state, command);
+    if (out.solve != nullptr)
+      RecordSolve(t, *out.solve);
+    return {out.road_wheel_cmd * params_.steering.ratio, out.accel_cmd};
+  }
+  return {command.road_wheel * params_.steering.ratio,
+          speed_controller_.Step(command.v_ref, state.v_B.x(), settings_.dt)};
+}
+
+void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve) {
+  static constexpr const char* kStatus[] = {"converged", "capped", "failed"};
+  static constexpr const char* kFallback[] = {"none", "shifted_plan", "safe_tracker", "cold_start"};
+  solve_ms_.push_back(solve.solve_ms);
+  nmpc_path_ = solve.path;
+  char head[160];
+  std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,", t,
+                kStatus[static_cast<int>(solve.status)], solve.iterations,
+                kFallback[static_cast<int>(solve.fallback)], solve.solve_ms, solve.road_wheel_cmd,
+                solve.accel_cmd);
+  nmpc_csv_ += head;
+  // the predicted path as x:y pairs, one field
+  char pair[48];
+  for (std::size_t i = 0; i < solve.path.size(); ++i) {
+    std::snprintf(pair, sizeof pair, "%s%.3f:%.3f", i ? ";" : "", solve.path[i].x, solve.path[i].y);
+    nmpc_csv_ += pair;
+  }
+  nmpc_csv_ += '\n';
 }
 
 void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
@@ -236,9 +309,35 @@ void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
   };
   pose(settings_.mode.delayed, shown_);
   pose(settings_.mode.smith, predicted_);
-  pose(false, {});
+  pose(srpt(), reference_);
   std::snprintf(row + n, sizeof row - n, "%.3f\n", wind);
   csv_ += row;
+}
+
+void ClosedLoop::EmitFrame(double t, const physics::TrackProjection& proj) {
+  const VehicleState& v = vehicle_.state();
+  const physics::CenterlinePoint c = track_.At(proj.s);
+  FrameSample f;
+  f.t = t;
+  f.X_WV = {v.p_WB.x(), v.p_WB.y(), v.yaw};
+  f.speed = v.v_B.x();
+  f.v_ref = v_ref_;
+  f.steer_wheel = v.steer_wheel;
+  f.road_wheel = v.road_wheel;
+  f.cte = proj.lateral_m;
+  f.region = track_.regions()[track_.RegionAt(proj.s)].name;
+  f.tau1 = uplink_.current_transit();
+  f.tau2 = tau2_age_;
+  f.wind_across = v.wind_W.dot(Eigen::Vector2d(-c.tangent_W.y(), c.tangent_W.x()));
+  if (settings_.mode.delayed)
+    f.delayed = shown_;
+  if (settings_.mode.smith)
+    f.predicted = predicted_;
+  if (srpt()) {
+    f.reference = reference_;
+    f.nmpc_path = nmpc_path_;
+  }
+  frames_.on_frame(f);
 }
 
 bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj) {
@@ -285,6 +384,7 @@ RunResult ClosedLoop::Run() {
   long operator_tick = 0;
   bool finished = false;
   csv_ = kTimeseriesHeader;
+  nmpc_csv_ = kNmpcHeader;
   for (long n = 0; n < steps; ++n) {
     const double t = static_cast<double>(n) * dt;
     if (profile_)
@@ -293,7 +393,6 @@ RunResult ClosedLoop::Run() {
     const bool operator_step =
         n == (operator_tick * steps_per_second * 2 + std::lround(settings_.operator_rate_hz)) /
                  (2 * std::lround(settings_.operator_rate_hz));
-    double delta = 0.0;
     if (operator_step) {
       ++operator_tick;
       // sense: the vehicle's 30 Hz state sampler
@@ -303,19 +402,19 @@ RunResult ClosedLoop::Run() {
       const StateFrame& frame = ReceiveFrame(t);
       lap(1);
       // operator: the driver model on the pose it is shown
-      delta = Operate(frame, t);
+      const Command command = Operate(frame, t);
       lap(2);
       // uplink: the command leaves; it acts tau1 later
-      SendCommand(delta, t);
+      SendCommand(command, t);
       lap(3);
     }
-    // vehicle controller: the newest command that has arrived, and the speed loop
-    const Command* command = uplink_.Receive(t + kArrivalSlack);
-    const VehicleState& state = vehicle_.state();
-    const double accel = speed_controller_.Step(command->v_ref, state.v_B.x(), dt);
+    // vehicle controller: the newest command that has arrived; the speed loop (modes 1-6) or
+    // the NMPC at 50 Hz (SRPT)
+    const physics::VehicleCommand vehicle_command =
+        ControlVehicle(*uplink_.Receive(t + kArrivalSlack), t);
     lap(4);
     // plant: one 1 ms step of the car
-    vehicle_.Step({command->road_wheel * params_.steering.ratio, accel});
+    vehicle_.Step(vehicle_command);
     lap(5);
     // record: metrics every step, a timeseries row at 100 Hz, the region and reset rules
     const VehicleState& after = vehicle_.state();
@@ -324,6 +423,12 @@ RunResult ClosedLoop::Run() {
     s_hint_ = proj.s;
     if ((n + 1) % record_every == 0)
       Record(after.t, proj);
+    // frames at exact simulated times k / rate (the first step past each)
+    if (frames_.rate_hz > 0.0 &&
+        after.t + kArrivalSlack >= static_cast<double>(next_frame_) / frames_.rate_hz) {
+      EmitFrame(after.t, proj);
+      ++next_frame_;
+    }
     const int resets_before = resets_;
     const bool more = CheckRegions(proj);
     // a step that ended in a reset counts for no region: the car has been moved
@@ -346,17 +451,23 @@ RunResult ClosedLoop::Run() {
   result.resets = resets_;
   result.finished = finished;
   result.timeseries_csv = std::move(csv_);
+  if (srpt_) {
+    result.nmpc_csv = std::move(nmpc_csv_);
+    result.nmpc = srpt_->stats();
+    result.timing.solve_ms = std::move(solve_ms_);
+  }
   timing_.sim_s = vehicle_.state().t;
   timing_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  result.timing = timing_;
+  timing_.solve_ms = std::move(result.timing.solve_ms);
+  result.timing = std::move(timing_);
   return result;
 }
 
 }  // namespace
 
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-                        const RunSettings& settings, bool profile) {
-  return ClosedLoop(track, vehicle, settings, profile).Run();
+                        const RunSettings& settings, bool profile, const FrameHook& frames) {
+  return ClosedLoop(track, vehicle, settings, profile, frames).Run();
 }
 
 }  // namespace teleopsim::app

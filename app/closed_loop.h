@@ -1,10 +1,13 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/run_settings.h"
+#include "control/nmpc.h"
 #include "physics/track.h"
 #include "physics/vehicle_params.h"
 
@@ -28,6 +31,7 @@ struct RunTiming {
   std::array<double, kPhases> phase_s{};  // filled with --profile
   double wall_s = 0.0;
   double sim_s = 0.0;
+  std::vector<double> solve_ms;  // NMPC solve times (SRPT)
 };
 
 struct RunResult {
@@ -36,7 +40,36 @@ struct RunResult {
   int resets = 0;
   bool finished = false;  // reached the end of the track (or end_s) within max_time_s
   std::string timeseries_csv;
+  std::string nmpc_csv;         // SRPT: one row per solve, kNmpcHeader
+  control::NmpcStats nmpc;      // SRPT: solve and fallback counts
   RunTiming timing;
+};
+
+// nmpc.csv: per solve, then the predicted path as x:y pairs separated by ';'.
+inline constexpr const char* kNmpcHeader =
+    "t,status,iters,fallback,solve_ms,road_wheel_cmd,accel_cmd,path\n";
+
+// What a video frame shows of the loop at one instant (app/scene_builder turns it into a
+// render::FrameScene); the same struct is read back from a run's timeseries.csv to re-render.
+struct FrameSample {
+  double t = 0.0;
+  control::Pose2 X_WV;            // the car (CG)
+  double speed = 0.0;             // m/s
+  double v_ref = 0.0;             // m/s
+  double steer_wheel = 0.0;       // rad
+  double road_wheel = 0.0;        // rad
+  double cte = 0.0;               // m
+  std::string region;
+  double tau1 = 0.0, tau2 = 0.0;  // the command's transit, the frame's age, s
+  double wind_across = 0.0;       // m/s, positive toward the road's left
+  std::optional<control::Pose2> delayed, predicted, reference;
+  std::vector<control::Pose2> nmpc_path;
+};
+
+// Called at `rate_hz` of simulated time (never at machine speed), from t = 0.
+struct FrameHook {
+  double rate_hz = 0.0;  // 0: no frames
+  std::function<void(const FrameSample&)> on_frame;
 };
 
 // The timeseries columns of DESIGN.md section 8, in order.
@@ -45,6 +78,6 @@ extern const char* const kTimeseriesHeader;
 // One closed-loop run of the settings' mode over the track (DESIGN.md sections 1 and 8): the
 // multi-rate loop over the 1 ms plant step. `profile` times every phase.
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-                        const RunSettings& settings, bool profile);
+                        const RunSettings& settings, bool profile, const FrameHook& frames = {});
 
 }  // namespace teleopsim::app

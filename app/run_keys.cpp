@@ -33,6 +33,48 @@ const std::initializer_list<FloatKey<SpeedControllerParams>> kSpeedFloats = {
      "deceleration request bound"},
 };
 
+using control::NmpcParams;
+const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
+    {"horizon_s", &NmpcParams::horizon_s, "s", 0.0, 5.0, true, "prediction horizon (paper 1 s)"},
+    {"max_accel_mps2", &NmpcParams::max_accel_mps2, "m/s^2", 0.0, 10.0, true,
+     "acceleration bound"},
+    {"max_decel_mps2", &NmpcParams::max_decel_mps2, "m/s^2", 0.0, 15.0, true,
+     "deceleration bound"},
+    {"w_lon", &NmpcParams::w_lon, "1/m^2", 0.0, 1e6, false, "terminal longitudinal error"},
+    {"w_lat", &NmpcParams::w_lat, "1/m^2", 0.0, 1e6, false, "terminal lateral error"},
+    {"w_yaw", &NmpcParams::w_yaw, "1/rad^2", 0.0, 1e6, false, "terminal heading error"},
+    {"w_steer_rate", &NmpcParams::w_steer_rate, "s/rad^2", 0.0, 1e6, false,
+     "stage steering rate"},
+    {"w_accel", &NmpcParams::w_accel, "s^3/m^2", 0.0, 1e6, false, "stage acceleration"},
+    {"w_speed", &NmpcParams::w_speed, "s/m^2", 0.0, 1e6, false, "stage speed minus V_ref"},
+    {"tol", &NmpcParams::tol, "", 0.0, 1.0, true, "Ipopt tol"},
+    {"acceptable_tol", &NmpcParams::acceptable_tol, "", 0.0, 1.0, true, "Ipopt acceptable_tol"},
+    {"realtime_deadline_ms", &NmpcParams::realtime_deadline_ms, "ms", 0.0, 1000.0, false,
+     "wall-clock budget per solve; 0 = off (experiments: the iteration cap only)"},
+    {"safe_speed_mps", &NmpcParams::safe_speed_mps, "m/s", 0.0, 20.0, false,
+     "speed of the safe-tracker fallback"},
+    {"safe_accel_mps2", &NmpcParams::safe_accel_mps2, "m/s^2", 0.0, 10.0, true,
+     "speed change of the safe-tracker fallback"},
+};
+
+// an integer key bound to a member of NmpcParams
+struct NmpcIntKey {
+  const char* name;
+  int NmpcParams::*member;
+  double min;
+  double max;
+  const char* help;
+};
+const std::initializer_list<NmpcIntKey> kNmpcInts = {
+    {"intervals", &NmpcParams::intervals, 2, 500, "shooting intervals (paper 50)"},
+    {"max_iterations", &NmpcParams::max_iterations, 1, 1000,
+     "Ipopt iteration cap of a warm solve: the compute budget"},
+    {"cold_max_iterations", &NmpcParams::cold_max_iterations, 1, 1000,
+     "Ipopt iteration cap of a cold solve"},
+    {"max_consecutive_failures", &NmpcParams::max_consecutive_failures, 1, 100,
+     "failed solves in a row before the safe tracker"},
+};
+
 const std::initializer_list<FloatKey<RunSettings>> kRunFloats = {
     {"run.speed_kmh", &RunSettings::speed_kmh, "km/h", 0.0, 60.0, true, "V_ref"},
     {"run.max_time_s", &RunSettings::max_time_s, "s", 1.0, 3600.0, false,
@@ -45,6 +87,8 @@ const std::initializer_list<FloatKey<RunSettings>> kRunFloats = {
      "a region past this heading error is reset at its end"},
     {"reset.lost_cte_m", &RunSettings::lost_cte_m, "m", 0.0, 100.0, true,
      "past this the car is lost: its region ends at once"},
+    {"decider.horizon_s", &RunSettings::decider_horizon_s, "s", 0.0, 5.0, true,
+     "dt_H of the reference-pose decider: L_ind = V tau + max(V dt_H, lF)"},
 };
 
 }  // namespace
@@ -116,6 +160,26 @@ void AddRunKeys(ConfigSchema& schema) {
               .default_value = d.smith.reinitialise,
               .help = "re-initialise the model from each frame instead of free running"});
   AddFloatKeys(schema, "speed_controller.", d.speed, kSpeedFloats);
+  AddFloatKeys(schema, "nmpc.", d.srpt.nmpc, kNmpcFloats);
+  for (const NmpcIntKey& k : kNmpcInts) {
+    schema.Add({.name = std::string("nmpc.") + k.name,
+                .type = ConfigType::kInt,
+                .default_value = static_cast<std::int64_t>(d.srpt.nmpc.*k.member),
+                .min = k.min,
+                .max = k.max,
+                .help = k.help});
+  }
+  schema.Add({.name = "nmpc.estimate_disturbance",
+              .type = ConfigType::kBool,
+              .default_value = d.srpt.estimate_disturbance,
+              .help = "feed measured yaw-rate and lateral-velocity offsets to the NMPC model"});
+  schema.Add({.name = "nmpc.estimator_time_constant_s",
+              .type = ConfigType::kFloat,
+              .default_value = d.srpt.estimator.time_constant_s,
+              .unit = "s",
+              .min = 0.001,
+              .max = 10.0,
+              .help = "low-pass of the disturbance estimate"});
 }
 
 RunSettings RunSettingsFrom(const Config& config) {
@@ -140,6 +204,12 @@ RunSettings RunSettingsFrom(const Config& config) {
   s.smith.model_dt_s = config.GetFloat("smith.model_dt_s");
   s.smith.reinitialise = config.GetBool("smith.reinitialise");
   ReadFloatKeys(config, "speed_controller.", &s.speed, kSpeedFloats);
+  ReadFloatKeys(config, "nmpc.", &s.srpt.nmpc, kNmpcFloats);
+  for (const NmpcIntKey& k : kNmpcInts) {
+    s.srpt.nmpc.*k.member = static_cast<int>(config.GetInt(std::string("nmpc.") + k.name));
+  }
+  s.srpt.estimate_disturbance = config.GetBool("nmpc.estimate_disturbance");
+  s.srpt.estimator.time_constant_s = config.GetFloat("nmpc.estimator_time_constant_s");
   return s;
 }
 

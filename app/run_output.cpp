@@ -1,5 +1,6 @@
 #include "app/run_output.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/atomic_file.h"
@@ -57,6 +58,21 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
                   m.time_s, m.mean_speed_mps, m.reset ? 1 : 0);
     out.regions_csv += row;
   }
+  if (settings.mode.driver == DriverKind::kReferencePose) {
+    // deterministic counts here; the solve times are wall-clock and live in timing.json
+    const control::NmpcStats& n = result.nmpc;
+    const double solves = std::max(1, n.solves);
+    s["nmpc"] = {{"solves", n.solves},
+                 {"converged_fraction", n.converged / solves},
+                 {"capped_fraction", n.capped / solves},
+                 {"failed_fraction", n.failed / solves},
+                 {"mean_iterations", static_cast<double>(n.iterations) / solves},
+                 {"max_iterations", n.max_iterations_seen},
+                 {"fallbacks", n.shifted_plan + n.safe_tracker + n.cold_starts},
+                 {"shifted_plan", n.shifted_plan},
+                 {"safe_tracker", n.safe_tracker},
+                 {"cold_starts", n.cold_starts}};
+  }
   s["versions"] = {{"teleopsim", TELEOPSIM_VERSION}, {"revision", SourceRevision()}};
 
   out.timing["wall_s"] = result.timing.wall_s;
@@ -68,6 +84,17 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
     phases[RunTiming::kPhaseNames[p]] = result.timing.phase_s[p];
   }
   out.timing["phase_s"] = phases;
+  if (!result.timing.solve_ms.empty()) {
+    std::vector<double> ms = result.timing.solve_ms;
+    std::sort(ms.begin(), ms.end());
+    auto quantile = [&](double q) {
+      return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size())))];
+    };
+    out.timing["nmpc_solve_ms"] = {{"median", quantile(0.5)},
+                                   {"p90", quantile(0.9)},
+                                   {"p99", quantile(0.99)},
+                                   {"max", ms.back()}};
+  }
   return out;
 }
 
@@ -76,6 +103,7 @@ void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output
   config.WriteResolved(dir);
   WriteFileAtomic(dir / "timeseries.csv", result.timeseries_csv);
   WriteFileAtomic(dir / "regions.csv", output.regions_csv);
+  if (!result.nmpc_csv.empty()) WriteFileAtomic(dir / "nmpc.csv", result.nmpc_csv);
   WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
   WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
 }

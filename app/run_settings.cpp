@@ -10,8 +10,8 @@ const std::vector<ModeInfo>& Modes() {
       {Mode::kNoDelayStanley, "nodelay-stanley", DriverKind::kStanley, false, false, true},
       {Mode::kDelayStanley, "delay-stanley", DriverKind::kStanley, true, false, true},
       {Mode::kSmithStanley, "smith-stanley", DriverKind::kStanley, true, true, true},
-      {Mode::kNoDelaySrpt, "nodelay-srpt", DriverKind::kReferencePose, false, false, false},
-      {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, false},
+      {Mode::kNoDelaySrpt, "nodelay-srpt", DriverKind::kReferencePose, false, false, true},
+      {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, true},
   };
   return modes;
 }

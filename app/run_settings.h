@@ -10,6 +10,7 @@
 #include "control/delay_model.h"
 #include "control/smith_predictor.h"
 #include "control/speed_controller.h"
+#include "control/srpt_controller.h"
 
 namespace teleopsim::app {
 
@@ -59,6 +60,8 @@ struct RunSettings {
   double gain_override = 0.0;             // > 0: use this gain instead of the table (tuning)
   control::SmithPredictorParams smith;
   control::SpeedControllerParams speed;
+  control::SrptControllerParams srpt;
+  double decider_horizon_s = 1.0;  // dt_H of the reference-pose decider (paper 1 s)
   double reset_cte_m = 2.5;  // a region past this is reset at its end
   double reset_heading_deg = 60.0;
   double lost_cte_m = 8.0;  // past this the region ends at once

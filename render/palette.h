@@ -20,13 +20,13 @@ namespace palette {
 
 inline constexpr Rgba kSky{170, 196, 222, 255};
 inline constexpr Rgba kGround{92, 128, 76, 255};
-inline constexpr Rgba kRoadHighMu{72, 72, 78, 255};  // mu >= 1
+inline constexpr Rgba kRoadHighMu{72, 72, 78, 255};    // mu >= 1
 inline constexpr Rgba kRoadLowMu{150, 196, 232, 255};  // mu <= 0.3 (ice-like)
-inline constexpr Rgba kEdge{240, 240, 240, 255};
-inline constexpr Rgba kCenterline{235, 215, 90, 255};
+inline constexpr Rgba kEdge{245, 245, 245, 255};
+inline constexpr Rgba kCenterline{245, 245, 245, 255};
 inline constexpr Rgba kCone{255, 110, 20, 255};
-inline constexpr Rgba kGust{120, 220, 255, 110};
-inline constexpr Rgba kWind{40, 170, 255, 255};
+inline constexpr Rgba kGust{160, 230, 255, 100};
+inline constexpr Rgba kWind{160, 230, 255, 255};
 inline constexpr Rgba kCarBody{200, 30, 40, 255};
 inline constexpr Rgba kCarCabin{60, 70, 90, 255};
 inline constexpr Rgba kWheel{20, 20, 20, 255};
@@ -36,7 +36,7 @@ inline constexpr Rgba kDelayedPose{255, 0, 255, 255};    // magenta
 inline constexpr Rgba kPredictedPose{0, 255, 255, 255};  // cyan
 inline constexpr Rgba kReferencePose{255, 230, 0, 255};  // yellow
 inline constexpr Rgba kNmpcPath{0, 230, 60, 255};        // green
-inline constexpr Rgba kTrail{255, 140, 0, 255};          // orange
+inline constexpr Rgba kTrail{40, 80, 255, 255};          // blue
 
 }  // namespace palette
 }  // namespace teleopsim::render

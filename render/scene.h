@@ -73,8 +73,8 @@ struct HudValues {
 
 // Everything that changes from frame to frame.
 struct FrameScene {
-  double t = 0.0;                    // simulated time, s
-  Pose2 car;                         // actual pose
+  double t = 0.0;                     // simulated time, s
+  Pose2 car;                          // actual pose
   double road_wheel_angle_rad = 0.0;  // front road-wheel angle, left positive, rad
   CarDimensions car_dimensions;
   std::optional<Pose2> delayed_pose;    // what the operator sees (newest downlink frame)

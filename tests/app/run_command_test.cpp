@@ -44,7 +44,6 @@ TEST(RunCommand, BadInputFailsBeforeAnyWork) {
     std::string expected;
   };
   for (const Case& c : std::vector<Case>{
-           {"--mode delay-srpt --speed 20", "not available"},
            {"--mode warp-drive --speed 20", "run.mode"},
            {"--mode delay-stanley --speed 0", "run.speed_kmh"},
            {"--mode delay-stanley --speed 61", "run.speed_kmh"},
@@ -88,8 +87,9 @@ TEST(SweepCommand, RunsTheGridResumesAndIsReproducible) {
 }
 
 TEST(SweepCommand, BadGridFailsBeforeAnyWork) {
-  for (const std::string& args : {std::string("--modes delay-srpt"), std::string("--modes nope"),
-                                  std::string("--speeds 0"), std::string("--seeds 0")}) {
+  for (const std::string& args :
+       {std::string("--modes smith-lookahead,nope"), std::string("--modes nope"),
+        std::string("--speeds 0"), std::string("--seeds 0")}) {
     const fs::path out = FreshDir("sweep_bad");
     const RunResult r = RunTeleopsim("sweep " + args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;

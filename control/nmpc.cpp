@@ -1,0 +1,300 @@
+#include "control/nmpc.h"
+
+#include <IpIpoptApplication.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "control/nmpc_problem.h"
+
+namespace teleopsim::control {
+namespace {
+
+// Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
+// keep its iterate and multipliers almost where they are.
+constexpr double kWarmMuInit = 1e-5;
+constexpr double kWarmStartPush = 1e-6;
+constexpr double kColdMuInit = 0.1;  // Ipopt's default
+// Safe tracker's speed loop, 1/s: reaches the safe speed within a few seconds, no overshoot.
+constexpr double kSafeSpeedGain = 1.0;
+
+void SetOption(Ipopt::OptionsList& options, const std::string& name, const std::string& value) {
+  if (!options.SetStringValue(name, value)) {
+    throw std::logic_error("Ipopt rejected option " + name + " = " + value);
+  }
+}
+void SetOption(Ipopt::OptionsList& options, const std::string& name, double value) {
+  if (!options.SetNumericValue(name, value)) {
+    throw std::logic_error("Ipopt rejected option " + name);
+  }
+}
+void SetOption(Ipopt::OptionsList& options, const std::string& name, int value) {
+  if (!options.SetIntegerValue(name, value)) {
+    throw std::logic_error("Ipopt rejected option " + name);
+  }
+}
+
+NmpcStatus Classify(Ipopt::ApplicationReturnStatus status, bool deadline_hit) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level:
+      return NmpcStatus::kConverged;
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return NmpcStatus::kCapped;
+    case Ipopt::User_Requested_Stop:
+      // Only our realtime deadline stops Ipopt: the same budget cut as the iteration cap.
+      return deadline_hit ? NmpcStatus::kCapped : NmpcStatus::kFailed;
+    default:
+      return NmpcStatus::kFailed;
+  }
+}
+
+const NmpcParams& Validated(const NmpcParams& p) {
+  if (p.intervals < 1 || !(p.horizon_s > 0.0) || !(p.wheelbase_m > 0.0) || p.max_iterations < 0 ||
+      p.cold_max_iterations < 0 || p.max_consecutive_failures < 1) {
+    throw std::invalid_argument(
+        "NmpcParams: intervals >= 1, horizon and wheelbase > 0, iteration caps >= 0, "
+        "max_consecutive_failures >= 1");
+  }
+  return p;
+}
+
+bool AllFinite(const std::vector<double>& values) {
+  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+}
+
+}  // namespace
+
+struct Nmpc::Impl {
+  explicit Impl(const NmpcParams& p);
+
+  // The shifted warm start or the cold rollout into problem->start().
+  void PrepareStart(bool warm, const NmpcMeasurement& measurement);
+  // Commands and path from `iterate` shifted by `shift` intervals, applied to the measurement.
+  void FromPlan(const NmpcIterate& iterate, int shift, const NmpcMeasurement& measurement,
+                NmpcOutput* out) const;
+  void SafeTracker(const NmpcMeasurement& measurement, const NmpcReference& reference,
+                   NmpcOutput* out) const;
+
+  NmpcParams params;
+  NmpcProblem* problem;               // owned by tnlp
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp;  // the same object, as Ipopt holds it
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool optimized_once = false;  // ReOptimizeTNLP needs a first OptimizeTNLP
+  NmpcIterate plan;             // the last good solution
+  bool have_plan = false;
+  int plan_age = 0;  // intervals since the plan was computed
+  int consecutive_failures = 0;
+  bool cold_pending = false;  // the next solve restarts cold (after the safe tracker)
+  int forced_failures = 0;
+  NmpcStats stats;
+};
+
+Nmpc::Impl::Impl(const NmpcParams& p)
+    : params(Validated(p)),
+      problem(new NmpcProblem(params)),
+      tnlp(problem),
+      app(IpoptApplicationFactory()) {
+  plan = problem->start();
+  Ipopt::OptionsList& o = *app->Options();
+  SetOption(o, "print_level", 0);
+  SetOption(o, "sb", "yes");
+  SetOption(o, "linear_solver", "mumps");
+  SetOption(o, "hessian_approximation", "exact");
+  SetOption(o, "tol", p.tol);
+  SetOption(o, "acceptable_tol", p.acceptable_tol);
+  // Cheaper factorisations of this small banded KKT system (measured 20-35 % per solve).
+  SetOption(o, "mumps_pivot_order", 0);
+  SetOption(o, "mumps_permuting_scaling", 0);
+  SetOption(o, "mumps_scaling", 0);
+  SetOption(o, "min_refinement_steps", 0);
+  // Workspace headroom: Ipopt's default 1000 % maps ~11x the estimate afresh per factorisation
+  // (page faults, ~12 % of a solve here); Ipopt doubles it itself if MUMPS asks for more.
+  SetOption(o, "mumps_mem_percent", 20);
+  SetOption(o, "warm_start_bound_push", kWarmStartPush);
+  SetOption(o, "warm_start_bound_frac", kWarmStartPush);
+  SetOption(o, "warm_start_slack_bound_push", kWarmStartPush);
+  SetOption(o, "warm_start_slack_bound_frac", kWarmStartPush);
+  SetOption(o, "warm_start_mult_bound_push", kWarmStartPush);
+  // An empty file name: no ipopt.opt from the working directory can change the results.
+  if (app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("Ipopt initialisation failed");
+  }
+}
+
+void Nmpc::Impl::PrepareStart(bool warm, const NmpcMeasurement& measurement) {
+  NmpcIterate& start = problem->start();
+  if (!warm) {
+    problem->Rollout({0.0, 0.0}, &start);
+    return;
+  }
+  problem->Shift(plan, plan_age, &start);
+  // The plan's yaw is continuous; follow the measurement's wrapping by whole turns.
+  const double turn = 2.0 * std::numbers::pi;
+  const double turns = std::round((measurement.X_WV.yaw - start.w[NmpcProblem::kYaw]) / turn);
+  if (turns != 0.0) {
+    for (int k = 0; k <= problem->intervals(); ++k) {
+      start.w[NmpcProblem::StateIndex(k) + NmpcProblem::kYaw] += turns * turn;
+    }
+  }
+  const NmpcProblem::State& x0 = problem->initial_state();
+  std::copy(x0.begin(), x0.end(), start.w.begin());
+}
+
+void Nmpc::Impl::FromPlan(const NmpcIterate& iterate, int shift, const NmpcMeasurement& measurement,
+                          NmpcOutput* out) const {
+  const int n = problem->intervals();
+  const int u = NmpcProblem::InputIndex(std::min(shift, n - 1));
+  const double rate =
+      std::clamp(iterate.w[u], -params.max_steer_rate_radps, params.max_steer_rate_radps);
+  out->road_wheel_cmd = std::clamp(measurement.road_wheel + problem->dt() * rate,
+                                   -params.max_road_wheel_rad, params.max_road_wheel_rad);
+  out->accel_cmd = std::clamp(iterate.w[u + 1], -params.max_decel_mps2, params.max_accel_mps2);
+  out->path.resize(static_cast<std::size_t>(n + 1));
+  for (int k = 0; k <= n; ++k) {
+    const double* x = iterate.w.data() + NmpcProblem::StateIndex(std::min(k + shift, n));
+    out->path[static_cast<std::size_t>(k)] = {x[NmpcProblem::kX], x[NmpcProblem::kY],
+                                              x[NmpcProblem::kYaw]};
+  }
+}
+
+void Nmpc::Impl::SafeTracker(const NmpcMeasurement& measurement, const NmpcReference& reference,
+                             NmpcOutput* out) const {
+  const Pose2& X = measurement.X_WV;
+  const double c = std::cos(X.yaw);
+  const double s = std::sin(X.yaw);
+  const double dx = c * (reference.X_WR.x - X.x) + s * (reference.X_WR.y - X.y);
+  const double dy = -s * (reference.X_WR.x - X.x) + c * (reference.X_WR.y - X.y);
+  const double d2 = dx * dx + dy * dy;
+  // Pure pursuit: the circle through the reference point tangent to the heading.
+  const double curvature = d2 > 1e-6 ? 2.0 * dy / d2 : 0.0;
+  const double max_delta = params.max_road_wheel_rad;
+  const double target =
+      std::clamp(std::atan(curvature * params.wheelbase_m), -max_delta, max_delta);
+  const double dt = problem->dt();
+  const double max_step = params.max_steer_rate_radps * dt;
+  const double delta0 = measurement.road_wheel;
+  const double delta1 =
+      std::clamp(delta0 + std::clamp(target - delta0, -max_step, max_step), -max_delta, max_delta);
+  const double v_safe = std::clamp(params.safe_speed_mps, 0.0, std::max(reference.v_ref, 0.0));
+  const auto accel = [&](double v) {
+    return std::clamp(kSafeSpeedGain * (v_safe - v), -params.safe_accel_mps2,
+                      params.safe_accel_mps2);
+  };
+  out->road_wheel_cmd = delta1;
+  out->accel_cmd = accel(measurement.speed);
+  // Its path: the steer step, then held, with the speed loop.
+  const int n = problem->intervals();
+  out->path.resize(static_cast<std::size_t>(n + 1));
+  NmpcProblem::State x = problem->initial_state();
+  for (int k = 0; k <= n; ++k) {
+    out->path[static_cast<std::size_t>(k)] = {x[NmpcProblem::kX], x[NmpcProblem::kY],
+                                              x[NmpcProblem::kYaw]};
+    const double rate = k == 0 ? (delta1 - delta0) / dt : 0.0;
+    x = problem->Step(x, {rate, accel(x[NmpcProblem::kV])});
+  }
+}
+
+Nmpc::Nmpc(const NmpcParams& params) : impl_(std::make_unique<Impl>(params)) {}
+
+Nmpc::~Nmpc() = default;
+
+NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& reference) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  NmpcProblem& problem = *s.problem;
+  problem.SetData(measurement, reference);
+  if (s.have_plan) {
+    ++s.plan_age;
+  }
+  const bool warm = s.have_plan && !s.cold_pending;
+  const bool cold_restart = s.cold_pending;
+  s.PrepareStart(warm, measurement);
+
+  Ipopt::OptionsList& o = *s.app->Options();
+  SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
+  SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
+  SetOption(o, "max_iter", warm ? s.params.max_iterations : s.params.cold_max_iterations);
+  problem.set_deadline(
+      s.params.realtime_deadline_ms > 0.0
+          ? wall_start +
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double, std::milli>(s.params.realtime_deadline_ms))
+          : std::chrono::steady_clock::time_point::max());
+  problem.set_fail_evaluations(s.forced_failures > 0);
+  s.forced_failures = std::max(0, s.forced_failures - 1);
+
+  const Ipopt::ApplicationReturnStatus ipopt_status =
+      s.optimized_once ? s.app->ReOptimizeTNLP(s.tnlp) : s.app->OptimizeTNLP(s.tnlp);
+  s.optimized_once = true;
+  problem.set_fail_evaluations(false);
+
+  NmpcOutput out;
+  out.status = Classify(ipopt_status, problem.deadline_hit());
+  if (out.status != NmpcStatus::kFailed &&
+      (!problem.has_solution() || !AllFinite(problem.solution().w))) {
+    out.status = NmpcStatus::kFailed;
+  }
+  out.iterations = problem.iterations();
+
+  NmpcStats& st = s.stats;
+  ++st.solves;
+  st.iterations += out.iterations;
+  st.max_iterations_seen = std::max(st.max_iterations_seen, out.iterations);
+  st.cold_starts += cold_restart ? 1 : 0;
+  if (out.status != NmpcStatus::kFailed) {
+    ++(out.status == NmpcStatus::kConverged ? st.converged : st.capped);
+    s.plan = problem.solution();
+    s.have_plan = true;
+    s.plan_age = 0;
+    s.consecutive_failures = 0;
+    s.cold_pending = false;
+    s.FromPlan(s.plan, 0, measurement, &out);
+    out.fallback = cold_restart ? NmpcFallback::kColdStart : NmpcFallback::kNone;
+  } else {
+    ++st.failed;
+    ++s.consecutive_failures;
+    if (s.have_plan && s.consecutive_failures < s.params.max_consecutive_failures &&
+        s.plan_age < problem.intervals()) {
+      s.FromPlan(s.plan, s.plan_age, measurement, &out);
+      out.fallback = NmpcFallback::kShiftedPlan;
+      ++st.shifted_plan;
+    } else {
+      s.SafeTracker(measurement, reference, &out);
+      out.fallback = NmpcFallback::kSafeTracker;
+      ++st.safe_tracker;
+      s.have_plan = false;
+      s.cold_pending = true;
+    }
+  }
+  out.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+          .count();
+  return out;
+}
+
+void Nmpc::Reset() {
+  Impl& s = *impl_;
+  s.have_plan = false;
+  s.plan_age = 0;
+  s.consecutive_failures = 0;
+  s.cold_pending = false;
+}
+
+void Nmpc::ForceFailures(int count) {
+  impl_->forced_failures = std::max(0, count);
+}
+
+const NmpcStats& Nmpc::stats() const {
+  return impl_->stats;
+}
+
+const NmpcParams& Nmpc::params() const {
+  return impl_->params;
+}
+
+}  // namespace teleopsim::control

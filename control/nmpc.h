@@ -1,0 +1,147 @@
+#pragma once
+
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "control/messages.h"
+
+namespace teleopsim::control {
+
+// On-board NMPC of SRPT (paper section II-C, DESIGN.md section 7). The weights are a starting
+// point until the documented region-A procedure fixes them. Scaling: each weight is 1 / (the
+// error one unit of cost stands for)^2, the stage terms integrated over the 1 s horizon, so a
+// 0.1 m lateral or 0.1 rad heading miss (cost 1) outweighs holding 0.3 rad/s of steering rate for
+// the whole horizon (cost 0.9). The longitudinal weight is low because a delayed reference lies
+// V * tau beyond the horizon's reach; it still pulls the car forward, and speed slows only where
+// the lateral and heading terms gain by it.
+struct NmpcParams {
+  // Horizon and prediction model (kinematic single track at the CG, see nmpc_problem.h).
+  int intervals = 50;         // N shooting intervals; Solve is called once per interval
+  double horizon_s = 1.0;     // s
+  double wheelbase_m = 2.7;   // L, m
+  double cg_to_rear_m = 1.4;  // lR, m
+  // Bounds.
+  double max_road_wheel_rad = 35.0 * std::numbers::pi / 180.0;  // |delta|, rad (35 deg)
+  // Steering actuator at the road wheel: 360 deg/s at the steering wheel / ratio 16, rad/s.
+  double max_steer_rate_radps = 22.5 * std::numbers::pi / 180.0;
+  double max_accel_mps2 = 3.0;  // m/s^2
+  double max_decel_mps2 = 6.0;  // positive, m/s^2
+  // Cost weights.
+  double w_lon = 1.0;          // terminal longitudinal error, 1/m^2
+  double w_lat = 100.0;        // terminal lateral error, 1/m^2
+  double w_yaw = 100.0;        // terminal heading error, 1/rad^2 (as 2 (1 - cos), ~ error^2)
+  double w_steer_rate = 10.0;  // steering rate, 1/((rad/s)^2 s)
+  double w_accel = 0.5;        // acceleration, 1/((m/s^2)^2 s)
+  double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)
+  // Solver: the iteration caps are the compute budget (deterministic, never wall time). One
+  // Newton step per sample from the shifted warm start (real-time-iteration style): measured
+  // (tools/bench/nmpc_bench.cpp, R 10 m circle then slalom at 26 km/h) 1.4 ms median, 2 ms p99,
+  // its plan within 1.4 cm of the converged one (cap 2: 2.5 ms, 6 mm; converging to tol takes
+  // 4-5 iterations, 4.3 ms). A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
+  int max_iterations = 1;             // warm solves
+  int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
+  double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
+  double acceptable_tol = 1e-4;       // Ipopt acceptable_tol
+  int max_consecutive_failures = 3;   // failed solves in a row before the safe tracker
+  double realtime_deadline_ms = 0.0;  // wall-clock budget per solve, ms; 0 = off (experiments)
+  // Safe tracker (fallback): pure pursuit to the reference point, gentle speed change.
+  double safe_speed_mps = 3.0;   // capped by V_ref, m/s
+  double safe_accel_mps2 = 2.0;  // bound of its speed change, m/s^2
+};
+
+// What the vehicle measures or estimates from its own sensors (never the track, mu or wind).
+struct NmpcMeasurement {
+  Pose2 X_WV;                     // CG pose from localisation; any yaw wrapping
+  double speed = 0.0;             // CG speed (forward speed within cos(beta)), m/s
+  double road_wheel = 0.0;        // road-wheel angle, rad
+  double yaw_rate_offset = 0.0;   // estimated constant yaw-rate disturbance d_r, rad/s
+  double lateral_velocity = 0.0;  // estimated constant lateral velocity d_vy (body frame), m/s
+};
+
+// The newest received reference (uplink message).
+struct NmpcReference {
+  Pose2 X_WR;          // reference pose in W
+  double v_ref = 0.0;  // operator's speed limit, m/s (hard bound of the plan)
+};
+
+enum class NmpcStatus {
+  kConverged,  // Solve_Succeeded or Solved_To_Acceptable_Level
+  kCapped,     // iteration cap (or realtime deadline) reached: the iterate is used
+  kFailed,     // anything else: a fallback produced the command
+};
+
+// What produced the command.
+enum class NmpcFallback {
+  kNone,         // the solver's solution, warm started (or the first cold solve)
+  kShiftedPlan,  // solve failed: the previous plan shifted by the elapsed intervals
+  kSafeTracker,  // max_consecutive_failures in a row: pure pursuit to the reference
+  kColdStart,    // the solve after the safe tracker, restarted cold, succeeded
+};
+
+struct NmpcOutput {
+  double road_wheel_cmd = 0.0;  // road-wheel angle after one interval, rad
+  double accel_cmd = 0.0;       // acceleration request over the first interval, m/s^2
+  NmpcStatus status = NmpcStatus::kFailed;
+  NmpcFallback fallback = NmpcFallback::kNone;
+  int iterations = 0;       // Ipopt iterations of this solve
+  std::vector<Pose2> path;  // predicted CG poses at the N + 1 nodes (node 0 = measured)
+  double solve_ms = 0.0;    // wall time of Solve, ms; never feeds back into results
+};
+
+// Cumulative over the controller's life (Reset keeps them).
+struct NmpcStats {
+  int solves = 0;
+  int converged = 0;
+  int capped = 0;
+  int failed = 0;
+  int shifted_plan = 0;      // commands from the shifted plan
+  int safe_tracker = 0;      // commands from the safe tracker
+  int cold_starts = 0;       // cold restarts attempted after the safe tracker
+  long long iterations = 0;  // sum over solves
+  int max_iterations_seen = 0;
+};
+
+// The controller block: solver wrapper, warm start, status, fallback chain and statistics.
+// | rate   | once per interval, 50 Hz (horizon_s / intervals)                                  |
+// | input  | NmpcMeasurement (state and disturbance estimates), NmpcReference (newest)         |
+// | state  | Ipopt application and problem (reused), the last good primal-dual solution and    |
+// |        | its age in intervals, consecutive failures, whether the next solve starts cold    |
+// | output | NmpcOutput: road-wheel command, acceleration request, predicted path, status      |
+//
+// Warm start: the last good primal-dual solution shifted by the elapsed intervals (the last input
+// and multipliers duplicated, the new tail integrated), node 0 set to the measurement, its yaw
+// moved by whole turns to the measurement's wrapping; mu_init 1e-5, warm-start pushes 1e-6.
+// Cold start: the measurement rolled out with zero inputs, Ipopt's own multipliers and mu_init.
+// Fallback on a failed solve: the last good plan shifted by the elapsed intervals; at the
+// max_consecutive_failures-th failure in a row (or with no plan) the safe tracker, pure pursuit
+// to the newest reference point with a gentle change to a safe speed, after which the next solve
+// restarts cold (and a failed cold restart falls back to the safe tracker again).
+// The commands are the first interval of the plan in use applied to the measured state, so they
+// respect the rate and input bounds exactly even for a capped iterate whose gaps are still open.
+// Results depend only on the inputs' sequence, except in realtime mode (realtime_deadline_ms > 0).
+// Ipopt and MUMPS are not thread-safe: use one controller per thread at most (sweeps: processes).
+class Nmpc {
+ public:
+  explicit Nmpc(const NmpcParams& params);
+  ~Nmpc();
+  Nmpc(const Nmpc&) = delete;
+  Nmpc& operator=(const Nmpc&) = delete;
+
+  NmpcOutput Solve(const NmpcMeasurement& measurement, const NmpcReference& reference);
+
+  // Flushes the warm start and the failure count (vehicle reset); the next solve is cold.
+  void Reset();
+
+  // Test hook: the next `count` solves fail inside Ipopt (the problem refuses to evaluate).
+  void ForceFailures(int count);
+
+  const NmpcStats& stats() const;
+  const NmpcParams& params() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace teleopsim::control

@@ -1,0 +1,609 @@
+// The on-board NMPC (DESIGN.md section 7): the TNLP's derivatives, the prediction model, warm
+// start, bounds, the fallback chain, closed-loop tracking on the kinematic model, determinism.
+#include "control/nmpc.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <random>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "control/kinematic_model.h"
+#include "control/messages.h"
+#include "control/nmpc_problem.h"
+
+namespace teleopsim::control {
+namespace {
+
+// Central differences with a step of 1e-6 relative are accurate to ~1e-9 relative on these
+// smooth functions; the Hessian itself is a forward difference (~1e-8). 1e-5 leaves margin and
+// still catches any wrong term (those are off by O(1)).
+constexpr double kDerivativeRelTol = 1e-5;
+constexpr double kFiniteDifferenceStep = 1e-6;  // relative to max(1, |x|)
+// One RK4 step per 20 ms interval against the kinematic model's 1 ms fourth-order steps over
+// the 1 s horizon: both integrate the same ODE, ~1e-8 m apart.
+constexpr double kModelPositionTol = 1e-6;  // m
+constexpr double kModelYawTol = 1e-7;       // rad
+// Speed and steer are exact in both; 1000 rounded 1 ms steps leave ~4e-11.
+constexpr double kModelLinearTol = 1e-9;  // m/s, rad
+// Bounds are honoured exactly (Ipopt projects its final iterate into the original bounds); the
+// plant's speed loop follows the request within rounding.
+constexpr double kBoundTol = 1e-9;
+// Tracking: the kinematic plant with the NMPC's own model, references 1 s ahead on the path.
+// The circle is entered in its steady state, so the error is the one-iteration cap's residual
+// (measured 1.6 mm); in the lane change the terminal-pose cost cuts the S slightly (8 mm).
+// About 3x the measured values: a regression of the model, cost or warm start shows far above.
+constexpr double kCircleTrackingTol = 0.005;     // m
+constexpr double kLaneChangeTrackingTol = 0.02;  // m
+// Two wrappings of the same yaw differ by 2 pi in the last bits only.
+constexpr double kWrapTol = 1e-8;
+
+constexpr double kSpeed = 26.0 / 3.6;  // m/s
+constexpr double kDt = 0.02;           // NMPC period, s
+constexpr double kPathStep = 0.01;     // m
+constexpr double kLookahead = 1.0;     // reference this far ahead at V_ref, s
+constexpr auto kConstantSpeed = [](double) { return kSpeed; };
+
+// A path from its curvature profile, integrated by the midpoint rule every kPathStep; poses
+// carry the tangent heading (the CG's course when the car follows it).
+class TestPath {
+ public:
+  TestPath(const std::function<double(double)>& curvature, double length, const Pose2& start) {
+    Pose2 p = start;
+    poses_.push_back(p);
+    for (double s = 0.0; s < length; s += kPathStep) {
+      const double k_mid = curvature(s + 0.5 * kPathStep);
+      const double yaw_mid = p.yaw + 0.5 * kPathStep * k_mid;
+      p.x += kPathStep * std::cos(yaw_mid);
+      p.y += kPathStep * std::sin(yaw_mid);
+      p.yaw += kPathStep * k_mid;
+      poses_.push_back(p);
+    }
+  }
+
+  // Closest sample within 20 m of the hint.
+  std::size_t Closest(const Pose2& X, std::size_t hint) const {
+    const std::size_t window = static_cast<std::size_t>(20.0 / kPathStep);
+    const std::size_t lo = hint > window ? hint - window : 0;
+    const std::size_t hi = std::min(poses_.size(), hint + window);
+    std::size_t best = lo;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = lo; i < hi; ++i) {
+      const double d = std::hypot(poses_[i].x - X.x, poses_[i].y - X.y);
+      if (d < best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  const Pose2& back() const { return poses_.back(); }
+
+  // Signed lateral offset of X from sample i, left positive.
+  double CrossTrack(const Pose2& X, std::size_t i) const {
+    const Pose2& p = poses_[i];
+    return -std::sin(p.yaw) * (X.x - p.x) + std::cos(p.yaw) * (X.y - p.y);
+  }
+
+  // The reference-pose decider without delay: distance V * lookahead ahead of the closest point.
+  Pose2 Reference(std::size_t closest, double v) const {
+    const auto ahead = static_cast<std::size_t>(std::lround(v * kLookahead / kPathStep));
+    return poses_[std::min(poses_.size() - 1, closest + ahead)];
+  }
+
+ private:
+  std::vector<Pose2> poses_;
+};
+
+// Steady state of the kinematic model on a circle of radius R: road-wheel angle and slip.
+std::pair<double, double> SteadyTurn(double radius) {
+  const NmpcParams p;
+  const double rho = p.cg_to_rear_m / p.wheelbase_m;
+  // CG curvature = cos(beta) tan(delta) / L = 1 / R, with tan(beta) = rho tan(delta).
+  double t = p.wheelbase_m / radius;
+  for (int i = 0; i < 50; ++i) {
+    t = p.wheelbase_m / radius * std::sqrt(1.0 + rho * rho * t * t);
+  }
+  return {std::atan(t), std::atan(rho * t)};
+}
+
+struct LoopResult {
+  double max_cte = 0.0;         // m
+  double max_speed = 0.0;       // plant, m/s
+  double max_steer_step = 0.0;  // |command - measured road wheel| per period, rad
+  std::vector<NmpcOutput> outputs;
+  std::vector<KinematicState> states;  // before each solve
+};
+
+// The NMPC at 50 Hz on the kinematic model (1 ms steps, its rate-limited actuator). The model's
+// speed loop v' = k (target - v) gets target = v + a / k, so it starts each period at the
+// requested acceleration a and reaches v + a dt (1 - k dt / 2): never above the plan's v_1.
+LoopResult RunLoop(Nmpc* nmpc, const TestPath& path, KinematicState state,
+                   const std::function<double(double)>& v_ref, int steps,
+                   const std::function<Pose2(const Pose2&)>& wrap = nullptr) {
+  const KinematicModelParams plant;
+  LoopResult result;
+  std::size_t hint = 0;
+  for (int step = 0; step < steps; ++step) {
+    const double t = step * kDt;
+    hint = path.Closest(state.X_WV, hint);
+    result.max_cte = std::max(result.max_cte, std::abs(path.CrossTrack(state.X_WV, hint)));
+    NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
+    NmpcReference r{path.Reference(hint, v_ref(t)), v_ref(t)};
+    if (wrap) {
+      m.X_WV = wrap(m.X_WV);
+      r.X_WR = wrap(r.X_WR);
+    }
+    result.states.push_back(state);
+    const NmpcOutput out = nmpc->Solve(m, r);
+    result.max_steer_step =
+        std::max(result.max_steer_step, std::abs(out.road_wheel_cmd - state.road_wheel));
+    const double target = state.speed + out.accel_cmd / plant.speed_gain;
+    for (int i = 0; i < 20; ++i) {
+      StepKinematic(plant, out.road_wheel_cmd, target, kDt / 20.0, &state);
+      result.max_speed = std::max(result.max_speed, state.speed);
+    }
+    result.outputs.push_back(out);
+  }
+  return result;
+}
+
+// The circle of radius 10 m (the benchmark's), entered in its steady state.
+struct Circle {
+  static constexpr double kRadius = 10.0;
+  TestPath path{[](double) { return 1.0 / kRadius; }, 200.0, {0.0, 0.0, 0.0}};
+  KinematicState Start() const {
+    const auto [delta, beta] = SteadyTurn(kRadius);
+    return {{0.0, 0.0, -beta}, kSpeed, delta};
+  }
+};
+
+// --- The TNLP -------------------------------------------------------------------------------
+
+struct Sparse {
+  std::vector<Ipopt::Index> rows;
+  std::vector<Ipopt::Index> cols;
+  std::vector<double> values;
+};
+
+class ProblemFixture : public ::testing::Test {
+ protected:
+  ProblemFixture() : problem_(NmpcParams{}) {
+    Ipopt::TNLP::IndexStyleEnum style;
+    problem_.get_nlp_info(n_, m_, nnz_jac_, nnz_h_, style);
+    EXPECT_EQ(style, Ipopt::TNLP::C_STYLE);
+  }
+
+  // A random point around a plausible plan, with random data and multipliers.
+  void Randomise(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    problem_.SetData({{3.0 * u(rng), 2.0 * u(rng), u(rng)},
+                      6.0 + u(rng),
+                      0.3 * u(rng),
+                      0.2 * u(rng),
+                      0.5 * u(rng)},
+                     {{8.0 + 2.0 * u(rng), 3.0 * u(rng), 2.0 * u(rng)}, 6.0});
+    w_.assign(static_cast<std::size_t>(n_), 0.0);
+    for (int k = 0; k <= problem_.intervals(); ++k) {
+      double* x = w_.data() + NmpcProblem::StateIndex(k);
+      x[NmpcProblem::kX] = 0.15 * k + 0.3 * u(rng);
+      x[NmpcProblem::kY] = 0.05 * k + 0.3 * u(rng);
+      x[NmpcProblem::kYaw] = 0.02 * k + 0.5 * u(rng);
+      x[NmpcProblem::kV] = 6.0 + 2.0 * u(rng);
+      x[NmpcProblem::kDelta] = 0.5 * u(rng);
+      if (k < problem_.intervals()) {
+        x[NmpcProblem::kSteerRate] = 0.4 * u(rng);
+        x[NmpcProblem::kAccel] = 3.0 * u(rng);
+      }
+    }
+    lambda_.resize(static_cast<std::size_t>(m_));
+    for (double& l : lambda_) {
+      l = 10.0 * u(rng);
+    }
+    obj_factor_ = 0.5 + 0.5 * u(rng);
+  }
+
+  double F(const std::vector<double>& w) {
+    double f = 0.0;
+    EXPECT_TRUE(problem_.eval_f(n_, w.data(), true, f));
+    return f;
+  }
+  std::vector<double> Gradient(const std::vector<double>& w) {
+    std::vector<double> g(static_cast<std::size_t>(n_));
+    EXPECT_TRUE(problem_.eval_grad_f(n_, w.data(), true, g.data()));
+    return g;
+  }
+  std::vector<double> G(const std::vector<double>& w) {
+    std::vector<double> g(static_cast<std::size_t>(m_));
+    EXPECT_TRUE(problem_.eval_g(n_, w.data(), true, m_, g.data()));
+    return g;
+  }
+  Sparse Jacobian(const std::vector<double>& w) {
+    Sparse j{std::vector<Ipopt::Index>(static_cast<std::size_t>(nnz_jac_)),
+             std::vector<Ipopt::Index>(static_cast<std::size_t>(nnz_jac_)),
+             std::vector<double>(static_cast<std::size_t>(nnz_jac_))};
+    EXPECT_TRUE(problem_.eval_jac_g(n_, w.data(), true, m_, nnz_jac_, j.rows.data(), j.cols.data(),
+                                    nullptr));
+    EXPECT_TRUE(
+        problem_.eval_jac_g(n_, w.data(), true, m_, nnz_jac_, nullptr, nullptr, j.values.data()));
+    return j;
+  }
+  Sparse Hessian(const std::vector<double>& w) {
+    const auto nnz = static_cast<std::size_t>(nnz_h_);
+    Sparse h{std::vector<Ipopt::Index>(nnz), std::vector<Ipopt::Index>(nnz),
+             std::vector<double>(nnz)};
+    EXPECT_TRUE(problem_.eval_h(n_, w.data(), true, obj_factor_, m_, lambda_.data(), true, nnz_h_,
+                                h.rows.data(), h.cols.data(), nullptr));
+    EXPECT_TRUE(problem_.eval_h(n_, w.data(), true, obj_factor_, m_, lambda_.data(), true, nnz_h_,
+                                nullptr, nullptr, h.values.data()));
+    return h;
+  }
+  // Row-major dense copy; `symmetric` mirrors a lower triangle.
+  std::vector<double> Dense(const Sparse& a, Ipopt::Index rows, bool symmetric) const {
+    const auto n = static_cast<std::size_t>(n_);
+    std::vector<double> d(static_cast<std::size_t>(rows) * n, 0.0);
+    for (std::size_t e = 0; e < a.values.size(); ++e) {
+      const auto r = static_cast<std::size_t>(a.rows[e]);
+      const auto c = static_cast<std::size_t>(a.cols[e]);
+      d[r * n + c] = a.values[e];
+      if (symmetric) {
+        d[c * n + r] = a.values[e];
+      }
+    }
+    return d;
+  }
+  // Gradient of the Lagrangian obj_factor f + lambda^T g from the TNLP's own first derivatives.
+  std::vector<double> LagrangianGradient(const std::vector<double>& w) {
+    std::vector<double> g = Gradient(w);
+    for (double& v : g) {
+      v *= obj_factor_;
+    }
+    const Sparse j = Jacobian(w);
+    for (std::size_t e = 0; e < j.values.size(); ++e) {
+      g[static_cast<std::size_t>(j.cols[e])] +=
+          lambda_[static_cast<std::size_t>(j.rows[e])] * j.values[e];
+    }
+    return g;
+  }
+  double Step(double x) const { return kFiniteDifferenceStep * std::max(1.0, std::abs(x)); }
+
+  NmpcProblem problem_;
+  Ipopt::Index n_ = 0;
+  Ipopt::Index m_ = 0;
+  Ipopt::Index nnz_jac_ = 0;
+  Ipopt::Index nnz_h_ = 0;
+  std::vector<double> w_;
+  std::vector<double> lambda_;
+  double obj_factor_ = 1.0;
+};
+
+TEST_F(ProblemFixture, SizesAndSparsityStructure) {
+  EXPECT_EQ(n_, 355);
+  EXPECT_EQ(m_, 255);
+  Randomise(1);
+  const Sparse j = Jacobian(w_);
+  std::set<std::pair<int, int>> seen;
+  for (std::size_t e = 0; e < j.rows.size(); ++e) {
+    ASSERT_TRUE(j.rows[e] >= 0 && j.rows[e] < m_ && j.cols[e] >= 0 && j.cols[e] < n_) << e;
+    EXPECT_TRUE(seen.insert({j.rows[e], j.cols[e]}).second) << "duplicate Jacobian entry";
+  }
+  const Sparse h = Hessian(w_);
+  seen.clear();
+  for (std::size_t e = 0; e < h.rows.size(); ++e) {
+    ASSERT_TRUE(h.rows[e] < n_ && h.cols[e] >= 0) << e;
+    EXPECT_GE(h.rows[e], h.cols[e]) << "Hessian entries must be in the lower triangle";
+    EXPECT_TRUE(seen.insert({h.rows[e], h.cols[e]}).second) << "duplicate Hessian entry";
+  }
+}
+
+TEST_F(ProblemFixture, DerivativesMatchCentralDifferences) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    SCOPED_TRACE(seed);
+    Randomise(seed);
+    const auto n = static_cast<std::size_t>(n_);
+    const std::vector<double> grad = Gradient(w_);
+    const std::vector<double> jac = Dense(Jacobian(w_), m_, false);
+    const std::vector<double> hess = Dense(Hessian(w_), n_, true);
+    int bad = 0;
+    const auto check = [&](const char* what, std::size_t r, std::size_t i, double exact,
+                           double fd) {
+      if (std::abs(fd - exact) > kDerivativeRelTol * std::max(1.0, std::abs(fd)) && ++bad <= 10) {
+        ADD_FAILURE() << what << "[" << r << "][" << i << "] " << exact << " vs " << fd;
+      }
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> plus = w_;
+      std::vector<double> minus = w_;
+      plus[i] += Step(w_[i]);
+      minus[i] -= Step(w_[i]);
+      const double span = plus[i] - minus[i];
+      check("grad_f", 0, i, grad[i], (F(plus) - F(minus)) / span);
+      const std::vector<double> g_plus = G(plus);
+      const std::vector<double> g_minus = G(minus);
+      for (std::size_t r = 0; r < g_plus.size(); ++r) {
+        check("jac_g", r, i, jac[r * n + i], (g_plus[r] - g_minus[r]) / span);
+      }
+      const std::vector<double> l_plus = LagrangianGradient(plus);
+      const std::vector<double> l_minus = LagrangianGradient(minus);
+      for (std::size_t r = 0; r < n; ++r) {
+        check("hess", r, i, hess[r * n + i], (l_plus[r] - l_minus[r]) / span);
+      }
+    }
+    EXPECT_EQ(bad, 0);
+  }
+}
+
+TEST(NmpcModel, MatchesTheKinematicModel) {
+  // Steering at the actuator's rate limit and saturated acceleration for the whole horizon:
+  // both models then integrate the same ODE.
+  const NmpcParams params;
+  NmpcProblem problem(params);
+  const KinematicState start{{1.0, -2.0, 0.3}, 5.0, -0.2};
+  problem.SetData({start.X_WV, start.speed, start.road_wheel}, {{}, 10.0});
+  NmpcProblem::State x{start.X_WV.x, start.X_WV.y, start.X_WV.yaw, start.speed, start.road_wheel};
+  for (int k = 0; k < problem.intervals(); ++k) {
+    x = problem.Step(x, {params.max_steer_rate_radps, params.max_accel_mps2});
+  }
+  KinematicModelParams kinematic;
+  ASSERT_NEAR(RoadWheelRateLimit(kinematic), params.max_steer_rate_radps, 1e-15);
+  KinematicState state = start;
+  for (int i = 0; i < 1000; ++i) {
+    StepKinematic(kinematic, kinematic.max_road_wheel_rad, 1e3, 1e-3, &state);
+  }
+  EXPECT_NEAR(x[NmpcProblem::kX], state.X_WV.x, kModelPositionTol);
+  EXPECT_NEAR(x[NmpcProblem::kY], state.X_WV.y, kModelPositionTol);
+  EXPECT_NEAR(x[NmpcProblem::kYaw], state.X_WV.yaw, kModelYawTol);
+  EXPECT_NEAR(x[NmpcProblem::kV], state.speed, kModelLinearTol);
+  EXPECT_NEAR(x[NmpcProblem::kDelta], state.road_wheel, kModelLinearTol);
+}
+
+TEST(NmpcModel, DisturbancesEnterAsYawRateAndBodyLateralVelocity) {
+  // Independent check of the disturbance terms: Euler at 0.1 ms on the written-out ODE.
+  const NmpcParams params;
+  NmpcProblem problem(params);
+  const double d_r = 0.05;
+  const double d_vy = 0.3;
+  problem.SetData({{0.0, 0.0, 0.4}, 6.0, 0.1, d_r, d_vy}, {{}, 10.0});
+  NmpcProblem::State x{0.0, 0.0, 0.4, 6.0, 0.1};
+  const NmpcProblem::Input u{0.2, -1.0};
+  for (int k = 0; k < problem.intervals(); ++k) {
+    x = problem.Step(x, u);
+  }
+  double X = 0.0, Y = 0.0, yaw = 0.4, v = 6.0, delta = 0.1;
+  const double h = 1e-4;
+  for (int i = 0; i < 10000; ++i) {
+    const double beta = std::atan(params.cg_to_rear_m / params.wheelbase_m * std::tan(delta));
+    X += h * (v * std::cos(yaw + beta) - d_vy * std::sin(yaw));
+    Y += h * (v * std::sin(yaw + beta) + d_vy * std::cos(yaw));
+    yaw += h * (v * std::cos(beta) * std::tan(delta) / params.wheelbase_m + d_r);
+    v += h * u[1];
+    delta += h * u[0];
+  }
+  // Euler's global error at 0.1 ms over 1 s: ~1e-4 m.
+  EXPECT_NEAR(x[NmpcProblem::kX], X, 1e-3);
+  EXPECT_NEAR(x[NmpcProblem::kY], Y, 1e-3);
+  EXPECT_NEAR(x[NmpcProblem::kYaw], yaw, 1e-3);
+}
+
+// --- The controller ------------------------------------------------------------------------
+
+TEST(Nmpc, WarmStartNeedsFewerIterationsThanTheColdStart) {
+  NmpcParams params;
+  params.max_iterations = 50;  // converge every solve, so the counts compare
+  Nmpc nmpc(params);
+  const Circle circle;
+  const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 25);
+  const int cold = r.outputs.front().iterations;
+  EXPECT_EQ(r.outputs.front().status, NmpcStatus::kConverged);
+  for (std::size_t i = 1; i < r.outputs.size(); ++i) {
+    EXPECT_EQ(r.outputs[i].status, NmpcStatus::kConverged);
+    EXPECT_LT(r.outputs[i].iterations, cold) << "solve " << i;
+  }
+}
+
+TEST(Nmpc, UnreachableReferenceGivesBoundedCommands) {
+  const NmpcParams params;
+  Nmpc nmpc(params);
+  KinematicState state{{0.0, 0.0, 0.0}, kSpeed, 0.0};
+  const KinematicModelParams plant;
+  for (int step = 0; step < 100; ++step) {
+    // 30 m to the side of the car, always.
+    const Pose2 ref{state.X_WV.x - 30.0 * std::sin(state.X_WV.yaw),
+                    state.X_WV.y + 30.0 * std::cos(state.X_WV.yaw), state.X_WV.yaw};
+    NmpcOutput out;
+    ASSERT_NO_THROW(out = nmpc.Solve({state.X_WV, state.speed, state.road_wheel}, {ref, kSpeed}));
+    EXPECT_NE(out.status, NmpcStatus::kFailed) << "step " << step;
+    EXPECT_LE(std::abs(out.road_wheel_cmd), params.max_road_wheel_rad + kBoundTol);
+    EXPECT_LE(std::abs(out.road_wheel_cmd - state.road_wheel),
+              params.max_steer_rate_radps * kDt + kBoundTol);
+    EXPECT_GE(out.accel_cmd, -params.max_decel_mps2 - kBoundTol);
+    EXPECT_LE(out.accel_cmd, params.max_accel_mps2 + kBoundTol);
+    ASSERT_EQ(out.path.size(), 51u);
+    for (const Pose2& p : out.path) {
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.yaw));
+    }
+    const double target = state.speed + out.accel_cmd / plant.speed_gain;
+    for (int i = 0; i < 20; ++i) {
+      StepKinematic(plant, out.road_wheel_cmd, target, kDt / 20.0, &state);
+    }
+  }
+  EXPECT_EQ(nmpc.stats().failed, 0);
+}
+
+TEST(Nmpc, SpeedAboveALoweredLimitStaysFeasible) {
+  // The operator drops V_ref from 26 to 15 km/h: the plan must brake, never fail.
+  const NmpcParams params;
+  Nmpc nmpc(params);
+  const Circle circle;
+  const double low = 15.0 / 3.6;
+  const LoopResult r = RunLoop(
+      &nmpc, circle.path, circle.Start(), [&](double t) { return t < 0.5 ? kSpeed : low; }, 150);
+  for (std::size_t i = 0; i < r.outputs.size(); ++i) {
+    EXPECT_NE(r.outputs[i].status, NmpcStatus::kFailed) << "solve " << i;
+  }
+  EXPECT_LT(r.outputs[26].accel_cmd, -1.0);  // braking at once
+  // The ramp max(V_ref, v_0 - max_decel t / 2) reaches 15 km/h within 1 s.
+  EXPECT_LE(r.states.back().speed, low + kBoundTol);
+}
+
+TEST(Nmpc, ForcedFailuresWalkTheFallbackChain) {
+  NmpcParams params;
+  ASSERT_EQ(params.max_consecutive_failures, 3);
+  Nmpc nmpc(params);
+  const Circle circle;
+  KinematicState state = circle.Start();
+  const KinematicModelParams plant;
+  std::size_t hint = 0;
+  const auto solve = [&] {
+    hint = circle.path.Closest(state.X_WV, hint);
+    const NmpcOutput out = nmpc.Solve({state.X_WV, state.speed, state.road_wheel},
+                                      {circle.path.Reference(hint, kSpeed), kSpeed});
+    EXPECT_LE(std::abs(out.road_wheel_cmd - state.road_wheel),
+              params.max_steer_rate_radps * kDt + kBoundTol);
+    const double target = state.speed + out.accel_cmd / plant.speed_gain;
+    for (int i = 0; i < 20; ++i) {
+      StepKinematic(plant, out.road_wheel_cmd, target, kDt / 20.0, &state);
+    }
+    return out;
+  };
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(solve().fallback, NmpcFallback::kNone);
+  }
+  const Pose2 plan_node2 = solve().path[2];
+  nmpc.ForceFailures(3);
+  const NmpcOutput first = solve();
+  EXPECT_EQ(first.status, NmpcStatus::kFailed);
+  EXPECT_EQ(first.fallback, NmpcFallback::kShiftedPlan);
+  // The previous plan shifted by one interval: its node 2 is now node 1.
+  EXPECT_EQ(first.path[1].x, plan_node2.x);
+  EXPECT_EQ(first.path[1].y, plan_node2.y);
+  EXPECT_EQ(solve().fallback, NmpcFallback::kShiftedPlan);
+  const NmpcOutput tracker = solve();
+  EXPECT_EQ(tracker.fallback, NmpcFallback::kSafeTracker);
+  EXPECT_GT(tracker.road_wheel_cmd, 0.0);  // toward the reference, inside the left turn
+  EXPECT_LT(tracker.accel_cmd, 0.0);       // slowing toward the safe speed
+  const NmpcOutput recovered = solve();
+  EXPECT_NE(recovered.status, NmpcStatus::kFailed);
+  EXPECT_EQ(recovered.fallback, NmpcFallback::kColdStart);
+  EXPECT_EQ(solve().fallback, NmpcFallback::kNone);
+
+  const NmpcStats& s = nmpc.stats();
+  EXPECT_EQ(s.solves, 16);
+  EXPECT_EQ(s.failed, 3);
+  EXPECT_EQ(s.converged + s.capped, 13);
+  EXPECT_EQ(s.shifted_plan, 2);
+  EXPECT_EQ(s.safe_tracker, 1);
+  EXPECT_EQ(s.cold_starts, 1);
+
+  // Without a plan (first solve, or after Reset) a failure goes straight to the safe tracker.
+  nmpc.Reset();
+  nmpc.ForceFailures(1);
+  EXPECT_EQ(solve().fallback, NmpcFallback::kSafeTracker);
+  EXPECT_EQ(solve().fallback, NmpcFallback::kColdStart);
+  EXPECT_EQ(nmpc.stats().safe_tracker, 2);
+  EXPECT_EQ(nmpc.stats().cold_starts, 2);
+}
+
+TEST(Nmpc, RealtimeDeadlineCapsTheSolve) {
+  NmpcParams params;
+  params.realtime_deadline_ms = 1e-9;  // passed before Ipopt's first callback
+  Nmpc nmpc(params);
+  const Circle circle;
+  const KinematicState start = circle.Start();
+  const NmpcOutput out = nmpc.Solve({start.X_WV, start.speed, start.road_wheel},
+                                    {circle.path.Reference(0, kSpeed), kSpeed});
+  EXPECT_EQ(out.status, NmpcStatus::kCapped);
+  EXPECT_EQ(out.iterations, 0);
+  EXPECT_EQ(out.fallback, NmpcFallback::kNone);
+}
+
+TEST(NmpcClosedLoop, TracksACircle) {
+  Nmpc nmpc{NmpcParams{}};
+  const Circle circle;
+  const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 500);
+  EXPECT_LE(r.max_cte, kCircleTrackingTol);
+  EXPECT_LE(r.max_speed, kSpeed + kBoundTol);
+  EXPECT_LE(r.max_steer_step, nmpc.params().max_steer_rate_radps * kDt + kBoundTol);
+  EXPECT_EQ(nmpc.stats().failed, 0);
+}
+
+TEST(NmpcClosedLoop, TracksALaneChange) {
+  // ~3.5 m to the left over 40 m after 30 m of straight: curvature kappa0 sin(2 pi s / 40) with
+  // kappa0 = 2 pi 3.5 / 40^2, well within the steering rate at 26 km/h (0.04 of 0.39 rad/s).
+  constexpr double kLength = 40.0;
+  constexpr double kOffset = 3.5;
+  const double kappa0 = 2.0 * std::numbers::pi * kOffset / (kLength * kLength);
+  const TestPath path(
+      [&](double s) {
+        return s > 30.0 && s < 30.0 + kLength
+                   ? kappa0 * std::sin(2.0 * std::numbers::pi * (s - 30.0) / kLength)
+                   : 0.0;
+      },
+      150.0, {0.0, 0.0, 0.0});
+  Nmpc nmpc{NmpcParams{}};
+  const LoopResult r = RunLoop(&nmpc, path, {{0.0, 0.0, 0.0}, kSpeed, 0.0}, kConstantSpeed, 600);
+  EXPECT_LE(r.max_cte, kLaneChangeTrackingTol);
+  EXPECT_NEAR(r.states.back().X_WV.y, path.back().y, kLaneChangeTrackingTol);
+  EXPECT_LE(r.max_speed, kSpeed + kBoundTol);
+  EXPECT_LE(r.max_steer_step, nmpc.params().max_steer_rate_radps * kDt + kBoundTol);
+  EXPECT_EQ(nmpc.stats().failed, 0);
+}
+
+TEST(NmpcClosedLoop, YawWrappingDoesNotMatter) {
+  // The same drive with the measured and reference yaw wrapped to (-pi, pi]: over two laps of
+  // the circle the wrapped yaw jumps twice.
+  const Circle circle;
+  Nmpc continuous{NmpcParams{}};
+  Nmpc wrapped{NmpcParams{}};
+  const LoopResult a = RunLoop(&continuous, circle.path, circle.Start(), kConstantSpeed, 1000);
+  const LoopResult b =
+      RunLoop(&wrapped, circle.path, circle.Start(), kConstantSpeed, 1000, [](const Pose2& p) {
+        return Pose2{p.x, p.y, std::remainder(p.yaw, 2.0 * std::numbers::pi)};
+      });
+  ASSERT_GT(a.states.back().X_WV.yaw, 4.0 * std::numbers::pi);
+  for (std::size_t i = 0; i < a.outputs.size(); ++i) {
+    ASSERT_NEAR(a.outputs[i].road_wheel_cmd, b.outputs[i].road_wheel_cmd, kWrapTol) << i;
+    ASSERT_NEAR(a.outputs[i].accel_cmd, b.outputs[i].accel_cmd, kWrapTol) << i;
+  }
+}
+
+TEST(NmpcClosedLoop, SameInputsGiveBitIdenticalCommands) {
+  const Circle circle;
+  const auto run = [&] {
+    Nmpc nmpc{NmpcParams{}};
+    LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100);
+    // The fallback chain and a cold restart are part of the sequence.
+    nmpc.ForceFailures(4);
+    const LoopResult tail = RunLoop(&nmpc, circle.path, r.states.back(), kConstantSpeed, 40);
+    r.outputs.insert(r.outputs.end(), tail.outputs.begin(), tail.outputs.end());
+    return r.outputs;
+  };
+  const std::vector<NmpcOutput> a = run();
+  const std::vector<NmpcOutput> b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].road_wheel_cmd, b[i].road_wheel_cmd) << i;
+    EXPECT_EQ(a[i].accel_cmd, b[i].accel_cmd) << i;
+    EXPECT_EQ(a[i].status, b[i].status) << i;
+    EXPECT_EQ(a[i].fallback, b[i].fallback) << i;
+    EXPECT_EQ(a[i].iterations, b[i].iterations) << i;
+    ASSERT_EQ(a[i].path.size(), b[i].path.size());
+    for (std::size_t k = 0; k < a[i].path.size(); ++k) {
+      EXPECT_EQ(a[i].path[k].x, b[i].path[k].x);
+      EXPECT_EQ(a[i].path[k].y, b[i].path[k].y);
+      EXPECT_EQ(a[i].path[k].yaw, b[i].path[k].yaw);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace teleopsim::control
