@@ -162,7 +162,9 @@ class ClosedLoop {
   const physics::Track& track_;
   const FrameHook& frames_;
   long next_frame_ = 0;
+  std::size_t next_extra_ = 0;
   std::vector<control::Pose2> nmpc_path_;  // the latest solve's, for frames
+  bool failures_forced_ = false;
   const physics::VehicleParams& params_;
   const RunSettings& settings_;
   const bool profile_;
@@ -261,6 +263,10 @@ physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, doubl
   const VehicleState& state = vehicle_.state();
   if (srpt_) {
     reference_ = command.X_WR;
+    if (settings_.forced_failures > 0 && !failures_forced_ && t >= settings_.forced_failures_at_s) {
+      srpt_->ForceFailures(settings_.forced_failures);
+      failures_forced_ = true;
+    }
     const control::SrptController::Output out = srpt_->Step(state, command);
     if (out.solve != nullptr)
       RecordSolve(t, *out.solve);
@@ -423,11 +429,18 @@ RunResult ClosedLoop::Run() {
     s_hint_ = proj.s;
     if ((n + 1) % record_every == 0)
       Record(after.t, proj);
-    // frames at exact simulated times k / rate (the first step past each)
-    if (frames_.rate_hz > 0.0 &&
-        after.t + kArrivalSlack >= static_cast<double>(next_frame_) / frames_.rate_hz) {
+    // frames at exact simulated times k / rate and the extra times (the first step past each)
+    const bool frame_due = frames_.rate_hz > 0.0 &&
+                           FrameDue(static_cast<double>(next_frame_) / frames_.rate_hz, after.t);
+    const bool extra_due = next_extra_ < frames_.extra_times.size() &&
+                           FrameDue(frames_.extra_times[next_extra_], after.t);
+    if (frame_due || extra_due) {
       EmitFrame(after.t, proj);
-      ++next_frame_;
+      next_frame_ += frame_due ? 1 : 0;
+      while (next_extra_ < frames_.extra_times.size() &&
+             FrameDue(frames_.extra_times[next_extra_], after.t)) {
+        ++next_extra_;
+      }
     }
     const int resets_before = resets_;
     const bool more = CheckRegions(proj);

@@ -40,8 +40,8 @@ struct RunResult {
   int resets = 0;
   bool finished = false;  // reached the end of the track (or end_s) within max_time_s
   std::string timeseries_csv;
-  std::string nmpc_csv;         // SRPT: one row per solve, kNmpcHeader
-  control::NmpcStats nmpc;      // SRPT: solve and fallback counts
+  std::string nmpc_csv;     // SRPT: one row per solve, kNmpcHeader
+  control::NmpcStats nmpc;  // SRPT: solve and fallback counts
   RunTiming timing;
 };
 
@@ -53,12 +53,12 @@ inline constexpr const char* kNmpcHeader =
 // render::FrameScene); the same struct is read back from a run's timeseries.csv to re-render.
 struct FrameSample {
   double t = 0.0;
-  control::Pose2 X_WV;            // the car (CG)
-  double speed = 0.0;             // m/s
-  double v_ref = 0.0;             // m/s
-  double steer_wheel = 0.0;       // rad
-  double road_wheel = 0.0;        // rad
-  double cte = 0.0;               // m
+  control::Pose2 X_WV;       // the car (CG)
+  double speed = 0.0;        // m/s
+  double v_ref = 0.0;        // m/s
+  double steer_wheel = 0.0;  // rad
+  double road_wheel = 0.0;   // rad
+  double cte = 0.0;          // m
   std::string region;
   double tau1 = 0.0, tau2 = 0.0;  // the command's transit, the frame's age, s
   double wind_across = 0.0;       // m/s, positive toward the road's left
@@ -66,11 +66,20 @@ struct FrameSample {
   std::vector<control::Pose2> nmpc_path;
 };
 
-// Called at `rate_hz` of simulated time (never at machine speed), from t = 0.
+// Called at `rate_hz` of simulated time (never at machine speed), from t = 0, and at every
+// `extra_times` (ascending, s; e.g. snapshots off the rate grid): once per plant step in which
+// any of them falls due (FrameDue).
 struct FrameHook {
   double rate_hz = 0.0;  // 0: no frames
   std::function<void(const FrameSample&)> on_frame;
+  std::vector<double> extra_times;
 };
+
+// A frame meant for `t_frame` is taken at the first simulated time t at or past it; the slack
+// absorbs the rounding of t_frame = k / rate.
+inline bool FrameDue(double t_frame, double t) {
+  return t + 1e-9 >= t_frame;
+}
 
 // The timeseries columns of DESIGN.md section 8, in order.
 extern const char* const kTimeseriesHeader;

@@ -36,15 +36,12 @@ const std::initializer_list<FloatKey<SpeedControllerParams>> kSpeedFloats = {
 using control::NmpcParams;
 const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
     {"horizon_s", &NmpcParams::horizon_s, "s", 0.0, 5.0, true, "prediction horizon (paper 1 s)"},
-    {"max_accel_mps2", &NmpcParams::max_accel_mps2, "m/s^2", 0.0, 10.0, true,
-     "acceleration bound"},
-    {"max_decel_mps2", &NmpcParams::max_decel_mps2, "m/s^2", 0.0, 15.0, true,
-     "deceleration bound"},
+    {"max_accel_mps2", &NmpcParams::max_accel_mps2, "m/s^2", 0.0, 10.0, true, "acceleration bound"},
+    {"max_decel_mps2", &NmpcParams::max_decel_mps2, "m/s^2", 0.0, 15.0, true, "deceleration bound"},
     {"w_lon", &NmpcParams::w_lon, "1/m^2", 0.0, 1e6, false, "terminal longitudinal error"},
     {"w_lat", &NmpcParams::w_lat, "1/m^2", 0.0, 1e6, false, "terminal lateral error"},
     {"w_yaw", &NmpcParams::w_yaw, "1/rad^2", 0.0, 1e6, false, "terminal heading error"},
-    {"w_steer_rate", &NmpcParams::w_steer_rate, "s/rad^2", 0.0, 1e6, false,
-     "stage steering rate"},
+    {"w_steer_rate", &NmpcParams::w_steer_rate, "s/rad^2", 0.0, 1e6, false, "stage steering rate"},
     {"w_accel", &NmpcParams::w_accel, "s^3/m^2", 0.0, 1e6, false, "stage acceleration"},
     {"w_speed", &NmpcParams::w_speed, "s/m^2", 0.0, 1e6, false, "stage speed minus V_ref"},
     {"tol", &NmpcParams::tol, "", 0.0, 1.0, true, "Ipopt tol"},

@@ -88,7 +88,8 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
     std::vector<double> ms = result.timing.solve_ms;
     std::sort(ms.begin(), ms.end());
     auto quantile = [&](double q) {
-      return ms[std::min(ms.size() - 1, static_cast<std::size_t>(q * static_cast<double>(ms.size())))];
+      return ms[std::min(ms.size() - 1,
+                         static_cast<std::size_t>(q * static_cast<double>(ms.size())))];
     };
     out.timing["nmpc_solve_ms"] = {{"median", quantile(0.5)},
                                    {"p90", quantile(0.9)},
@@ -103,7 +104,8 @@ void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output
   config.WriteResolved(dir);
   WriteFileAtomic(dir / "timeseries.csv", result.timeseries_csv);
   WriteFileAtomic(dir / "regions.csv", output.regions_csv);
-  if (!result.nmpc_csv.empty()) WriteFileAtomic(dir / "nmpc.csv", result.nmpc_csv);
+  if (!result.nmpc_csv.empty())
+    WriteFileAtomic(dir / "nmpc.csv", result.nmpc_csv);
   WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
   WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
 }

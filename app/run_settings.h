@@ -62,6 +62,9 @@ struct RunSettings {
   control::SpeedControllerParams speed;
   control::SrptControllerParams srpt;
   double decider_horizon_s = 1.0;  // dt_H of the reference-pose decider (paper 1 s)
+  // test hook (no configuration key): from this time on, this many NMPC solves fail
+  double forced_failures_at_s = -1.0;
+  int forced_failures = 0;
   double reset_cte_m = 2.5;  // a region past this is reset at its end
   double reset_heading_deg = 60.0;
   double lost_cte_m = 8.0;  // past this the region ends at once

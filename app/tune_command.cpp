@@ -41,7 +41,71 @@ Grid GridFor(const std::string& driver) {
   return {"nodelay-stanley", "k", 0.05, 20.0, "driver.stanley.gains_file"};
 }
 
+// SRPT's NMPC weights, by the same rule: one set for every speed, the terminal lateral and
+// heading weights that give the least RMS error at the CG over region A with no delay, averaged
+// over the speeds, among the sets that keep the mean speed there within 10 % of V_ref (a car that
+// crawls tracks trivially well) and need no reset. The other weights keep their defaults.
+int TuneSrpt(const TuneOptions& o) {
+  constexpr double kMinSpeedShare = 0.9;
+  const std::vector<double> lateral = {30.0, 100.0, 300.0};
+  const std::vector<double> heading = {30.0, 100.0, 300.0, 1000.0};
+  const Config config = o.config.Resolve(BuildSchema(), {"run.mode=nodelay-srpt"});
+  RunSettings base = RunSettingsFrom(config);
+  const physics::VehicleParams vehicle = VehicleParamsFrom(config);
+  const physics::Track track =
+      physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
+  RequireWritableDirectory(o.out);
+  base.end_s = track.regions().front().s_end;
+  std::string curves = "w_lat,w_yaw,speed_kmh,rms_cte_m,mean_speed_mps,reset\n";
+  double best = std::numeric_limits<double>::infinity(), best_lat = 0.0, best_yaw = 0.0;
+  Progress progress("tune srpt", lateral.size() * heading.size() * o.speeds_kmh.size());
+  for (double w_lat : lateral) {
+    for (double w_yaw : heading) {
+      double sum = 0.0;
+      bool admissible = true;
+      for (double v : o.speeds_kmh) {
+        RunSettings s = base;
+        s.speed_kmh = v;
+        s.srpt.nmpc.w_lat = w_lat;
+        s.srpt.nmpc.w_yaw = w_yaw;
+        const RunResult r = RunClosedLoop(track, vehicle, s, false);
+        const RegionMetrics& a = r.regions.front();
+        char row[128];
+        std::snprintf(row, sizeof row, "%g,%g,%g,%.6f,%.5f,%d\n", w_lat, w_yaw, v, a.rms_cte_m,
+                      a.mean_speed_mps, r.resets > 0 ? 1 : 0);
+        curves += row;
+        sum += a.rms_cte_m;
+        admissible = admissible && r.resets == 0 && a.mean_speed_mps >= kMinSpeedShare * v / 3.6;
+        progress.Step("w_lat " + std::to_string(static_cast<int>(w_lat)) + " w_yaw " +
+                      std::to_string(static_cast<int>(w_yaw)));
+      }
+      const double mean = sum / static_cast<double>(o.speeds_kmh.size());
+      if (admissible && mean < best) {
+        best = mean;
+        best_lat = w_lat;
+        best_yaw = w_yaw;
+      }
+    }
+  }
+  progress.Finish();
+  if (!(best_lat > 0.0))
+    throw std::runtime_error("tune srpt: no admissible weights");
+  char toml[256];
+  std::snprintf(toml, sizeof toml,
+                "# NMPC terminal weights: least mean RMS error over region A, no delay "
+                "(teleopsim tune --driver srpt)\n[nmpc]\nw_lat = %g\nw_yaw = %g\n",
+                best_lat, best_yaw);
+  WriteFileAtomic(o.out / "tuning_srpt.csv", curves);
+  WriteFileAtomic(o.out / "srpt.toml", toml);
+  config.WriteResolved(o.out);
+  std::printf("w_lat = %g, w_yaw = %g: mean RMS %.4f m over region A\n", best_lat, best_yaw, best);
+  std::printf("wrote %s/{tuning_srpt.csv,srpt.toml}\n", o.out.string().c_str());
+  return 0;
+}
+
 int Tune(const TuneOptions& o) {
+  if (o.driver == "srpt")
+    return TuneSrpt(o);
   const Grid grid = GridFor(o.driver);
   const Config config = o.config.Resolve(BuildSchema(), {std::string("run.mode=") + grid.mode});
   RunSettings base = RunSettingsFrom(config);
@@ -110,9 +174,9 @@ CommandRunner AddTuneCommand(CLI::App& app) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* cmd = app.add_subcommand(
       "tune", "tune a driver's gain per speed on region A with no delay (writes the gains file)");
-  cmd->add_option("--driver", options->driver, "lookahead or stanley")
+  cmd->add_option("--driver", options->driver, "lookahead, stanley or srpt (the NMPC weights)")
       ->required()
-      ->check(CLI::IsMember({"lookahead", "stanley"}));
+      ->check(CLI::IsMember({"lookahead", "stanley", "srpt"}));
   cmd->add_option("--speeds", options->speeds_kmh, "V_ref values, km/h")->delimiter(',');
   cmd->add_option("--points", options->points, "gains tried per speed")->capture_default_str();
   options->config.AddTo(*cmd);

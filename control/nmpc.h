@@ -8,8 +8,7 @@
 
 namespace teleopsim::control {
 
-// On-board NMPC of SRPT (paper section II-C, DESIGN.md section 7). The weights are a starting
-// point until the documented region-A procedure fixes them. Scaling: each weight is 1 / (the
+// On-board NMPC of SRPT (paper section II-C, DESIGN.md section 7). Scaling: each weight is 1 / (the
 // error one unit of cost stands for)^2, the stage terms integrated over the 1 s horizon, so a
 // 0.1 m lateral or 0.1 rad heading miss (cost 1) outweighs holding 0.3 rad/s of steering rate for
 // the whole horizon (cost 0.9). The longitudinal weight is low because a delayed reference lies
@@ -28,9 +27,10 @@ struct NmpcParams {
   double max_accel_mps2 = 3.0;  // m/s^2
   double max_decel_mps2 = 6.0;  // positive, m/s^2
   // Cost weights.
-  double w_lon = 1.0;          // terminal longitudinal error, 1/m^2
-  double w_lat = 100.0;        // terminal lateral error, 1/m^2
-  double w_yaw = 100.0;        // terminal heading error, 1/rad^2 (as 2 (1 - cos), ~ error^2)
+  double w_lon = 1.0;  // terminal longitudinal error, 1/m^2
+  // w_lat and w_yaw: fixed by `teleopsim tune --driver srpt` (region A, no delay; README)
+  double w_lat = 30.0;         // terminal lateral error, 1/m^2
+  double w_yaw = 30.0;         // terminal heading error, 1/rad^2 (as 2 (1 - cos), ~ error^2)
   double w_steer_rate = 10.0;  // steering rate, 1/((rad/s)^2 s)
   double w_accel = 0.5;        // acceleration, 1/((m/s^2)^2 s)
   double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)

@@ -8,8 +8,8 @@ namespace teleopsim::control {
 SrptController::SrptController(const SrptControllerParams& params, double plant_dt)
     : params_(params),
       dt_(plant_dt),
-      steps_per_solve_(std::max<long>(
-          1, std::lround(params.nmpc.horizon_s / params.nmpc.intervals / plant_dt))),
+      steps_per_solve_(
+          std::max<long>(1, std::lround(params.nmpc.horizon_s / params.nmpc.intervals / plant_dt))),
       nmpc_(params.nmpc),
       estimator_(params.estimator) {}
 

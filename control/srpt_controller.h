@@ -26,8 +26,8 @@ class SrptController {
   SrptController(const SrptControllerParams& params, double plant_dt);
 
   struct Output {
-    double road_wheel_cmd = 0.0;  // rad
-    double accel_cmd = 0.0;       // m/s^2
+    double road_wheel_cmd = 0.0;        // rad
+    double accel_cmd = 0.0;             // m/s^2
     const NmpcOutput* solve = nullptr;  // this step's solve, or nullptr between solves
   };
   Output Step(const physics::VehicleState& state, const Command& newest);

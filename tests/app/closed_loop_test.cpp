@@ -132,5 +132,58 @@ TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
   EXPECT_EQ(RunClosedLoop(f.track, f.vehicle, s, false).resets, 0);
 }
 
+TEST(ClosedLoop, SrptWritesItsSolvesAndIsReproducibleApartFromSolveTimes) {
+  const Fixture f;
+  const RunResult a = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
+  const RunResult b = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
+  EXPECT_TRUE(a.finished);
+  EXPECT_EQ(a.resets, 0);
+  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
+  // nmpc.csv: identical but for the wall-clock solve_ms column (5th)
+  auto without_solve_ms = [](const std::string& csv) {
+    std::string out;
+    for (const auto& cells : Rows(csv)) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (i != 4)
+          out += cells[i] + ",";
+      }
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(without_solve_ms(a.nmpc_csv), without_solve_ms(b.nmpc_csv));
+  // 50 Hz solves over the run, with the reference pose logged in the timeseries
+  EXPECT_NEAR(static_cast<double>(a.nmpc.solves), a.timing.sim_s * 50.0, 2.0);
+  EXPECT_EQ(a.nmpc.failed, 0);
+  const auto rows = Rows(a.timeseries_csv);
+  EXPECT_FALSE(rows.back()[23].empty()) << "x_ref";
+  EXPECT_FALSE(rows.back()[17].empty()) << "x_del in a delay mode";
+}
+
+TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
+  const Fixture f;
+  RunSettings s = f.Settings("delay-srpt", 20, 2);
+  s.forced_failures_at_s = 3.0;
+  s.forced_failures = 6;  // past max_consecutive_failures: shifted plans, the safe tracker, cold
+  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.nmpc.failed, 6);
+  EXPECT_GT(r.nmpc.shifted_plan, 0);
+  EXPECT_GT(r.nmpc.safe_tracker, 0);
+  EXPECT_GT(r.nmpc.cold_starts, 0);
+  EXPECT_EQ(r.resets, 0);
+  EXPECT_NE(r.nmpc_csv.find("safe_tracker"), std::string::npos);
+}
+
+TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
+  const Fixture f;
+  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
+    const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(mode, 20, 1), false);
+    EXPECT_TRUE(r.finished) << mode;
+    EXPECT_LT(r.lap.rms_cte_m, 0.3) << mode;
+    EXPECT_GT(r.lap.mean_speed_mps, 0.8 * 20.0 / 3.6) << mode << ": the NMPC must not crawl";
+  }
+}
+
 }  // namespace
 }  // namespace teleopsim::app

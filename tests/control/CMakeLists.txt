@@ -1,5 +1,6 @@
 teleopsim_add_test(control_test
   delay_test.cpp
   drivers_test.cpp
+  nmpc_test.cpp
   smith_predictor_test.cpp
   LIBS teleopsim_control)

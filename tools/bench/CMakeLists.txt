@@ -1,4 +1,8 @@
 # Google Benchmarks: performance figures are printed here, never asserted by timed unit tests.
-add_executable(teleopsim-bench track_bench.cpp vehicle_bench.cpp)
-target_link_libraries(teleopsim-bench PRIVATE teleopsim_physics benchmark::benchmark
-                      benchmark::benchmark_main)
+add_executable(teleopsim-bench
+  nmpc_bench.cpp
+  render_bench.cpp
+  track_bench.cpp
+  vehicle_bench.cpp)
+target_link_libraries(teleopsim-bench PRIVATE teleopsim_physics teleopsim_control teleopsim_render
+                      benchmark::benchmark benchmark::benchmark_main)

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/closed_loop.h"
+#include "control/messages.h"
+#include "physics/track.h"
+#include "physics/vehicle_params.h"
+
+namespace teleopsim::app {
+
+// One 100 Hz row of timeseries.csv: what a frame needs of it, in SI units.
+struct TimeseriesRow {
+  double t = 0.0;
+  std::string region;
+  control::Pose2 X_WV;  // CG
+  double speed = 0.0, steer_wheel = 0.0, road_wheel = 0.0, cte = 0.0;  // m/s, rad, rad, m
+  double tau1 = 0.0, tau2 = 0.0;                                       // transit, age, s
+  double wind_across = 0.0;                                            // m/s
+  std::optional<control::Pose2> delayed, predicted, reference;
+};
+
+// One row of nmpc.csv: when the solve ran and the path it predicted.
+struct NmpcSolve {
+  double t = 0.0;
+  std::vector<control::Pose2> path;  // yaw 0: the file keeps positions only
+};
+
+// The parsers behind RecordedRun::Read. Throw std::runtime_error naming the file, the line and
+// the column of the first malformed field.
+std::vector<TimeseriesRow> ParseTimeseries(const std::string& text, const std::string& file);
+std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& file);
+
+// A finished run directory read back to re-render it without simulating: the timeseries (and
+// NMPC paths), summary.json's mode, V_ref, names and simulated time, and the track and car of
+// its config.resolved.toml.
+class RecordedRun {
+ public:
+  // Throws std::runtime_error naming the file for a missing or malformed one.
+  static RecordedRun Read(const std::filesystem::path& dir);
+
+  // The loop at time t: the pose, speed, steering, cte and wind interpolated between the rows
+  // around t (the earlier row across a reset); the rest as the row at or before t showed it;
+  // the path of the latest NMPC solve at or before t.
+  FrameSample SampleAt(double t) const;
+
+  const std::string& mode() const { return mode_; }
+  const std::string& track_name() const { return track_name_; }
+  const std::string& vehicle_name() const { return vehicle_name_; }
+  double sim_time_s() const { return sim_time_s_; }
+  const physics::Track& track() const { return track_; }
+  const physics::VehicleParams& vehicle() const { return vehicle_; }
+
+ private:
+  RecordedRun(physics::Track track, physics::VehicleParams vehicle)
+      : track_(std::move(track)), vehicle_(std::move(vehicle)) {}
+
+  std::string mode_, track_name_, vehicle_name_;
+  double v_ref_mps_ = 0.0;
+  double sim_time_s_ = 0.0;
+  physics::Track track_;
+  physics::VehicleParams vehicle_;
+  std::vector<TimeseriesRow> rows_;
+  std::vector<NmpcSolve> solves_;
+};
+
+}  // namespace teleopsim::app
