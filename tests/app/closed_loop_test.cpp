@@ -175,6 +175,19 @@ TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
   EXPECT_NE(r.nmpc_csv.find("safe_tracker"), std::string::npos);
 }
 
+TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
+  const Fixture f;
+  const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));
+  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
+    const RunResult r = RunClosedLoop(paper, f.vehicle, f.Settings(mode, 26, 1), false);
+    EXPECT_TRUE(r.finished) << mode;
+    EXPECT_EQ(r.nmpc.failed, 0) << mode;
+    // the steer-rate limited double lane change: the NMPC slows down and stays close
+    EXPECT_LT(r.regions[2].rms_cte_m, 0.5) << mode;
+    EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / 3.6) << mode;
+  }
+}
+
 TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
   const Fixture f;
   for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
