@@ -10,15 +10,19 @@ add_library(teleopsim_app STATIC
   maneuver_keys.cpp
   process_pool.cpp
   progress.cpp
+  render_command.cpp
   run_command.cpp
   run_keys.cpp
   run_output.cpp
   run_settings.cpp
+  scene_builder.cpp
   sweep_command.cpp
   config_text.cpp
+  timeseries_reader.cpp
   track_report.cpp
   tune_command.cpp
-  vehicle_keys.cpp)
+  vehicle_keys.cpp
+  video_output.cpp)
 target_link_libraries(teleopsim_app
   PUBLIC teleopsim_options teleopsim_physics teleopsim_control teleopsim_render
          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)

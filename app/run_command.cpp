@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "app/closed_loop.h"
 #include "app/commands.h"
@@ -8,6 +9,7 @@
 #include "app/run_keys.h"
 #include "app/run_output.h"
 #include "app/vehicle_keys.h"
+#include "app/video_output.h"
 
 namespace teleopsim::app {
 
@@ -35,6 +37,7 @@ struct RunOptions {
   std::string vehicle_file;
   std::filesystem::path out;
   bool profile = false;
+  VideoOptions video;
 };
 
 int Run(const RunOptions& o) {
@@ -61,11 +64,24 @@ int Run(const RunOptions& o) {
   const physics::VehicleParams vehicle = VehicleParamsFrom(config);
   const physics::Track track =
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
+  if (o.video.any())
+    ValidateVideoOptions(o.video, o.out, settings.max_time_s);
   RequireWritableDirectory(o.out);
 
-  const RunResult result = RunClosedLoop(track, vehicle, settings, o.profile);
+  std::optional<FrameWriter> frames;
+  if (o.video.any())
+    frames.emplace(o.video, o.out, track, vehicle, settings.mode.name);
+  const FrameHook hook = frames ? frames->Hook() : FrameHook{};
+  RunResult result;
+  try {
+    result = RunClosedLoop(track, vehicle, settings, o.profile, hook);
+  } catch (const Interrupted& stop) {
+    return frames->Abandon(stop);  // no run directory: only a finished run writes one
+  }
   const RunOutput output = DescribeRun(result, settings, track, vehicle.name);
   WriteRunDirectory(o.out, output, result, config);
+  if (frames)
+    frames->Finish();  // after the results, which an encoder failure must not cost
   std::printf("%s at %g km/h, seed %llu: lap RMS cte %.3f m, max %.3f m, %d reset(s), %s\n",
               settings.mode.name, settings.speed_kmh,
               static_cast<unsigned long long>(settings.seed), result.lap.rms_cte_m,
@@ -78,6 +94,11 @@ int Run(const RunOptions& o) {
     }
   }
   std::printf("wrote %s\n", o.out.string().c_str());
+  if (frames) {
+    for (const std::string& line : frames->Report()) {
+      std::printf("%s\n", line.c_str());
+    }
+  }
   return 0;
 }
 
@@ -94,6 +115,7 @@ CommandRunner AddRunCommand(CLI::App& app) {
   cmd->add_option("--vehicle", options->vehicle_file, "vehicle file (--set vehicle.file=FILE)");
   cmd->add_option("--out", options->out, "run directory")->required();
   cmd->add_flag("--profile", options->profile, "time every phase of the loop (timing.json)");
+  AddVideoOptions(*cmd, &options->video);
   return [cmd, options] { return *cmd ? Run(*options) : -1; };
 }
 

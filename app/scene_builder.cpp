@@ -1,7 +1,7 @@
 #include "app/scene_builder.h"
 
-#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace teleopsim::app {
 namespace {
@@ -44,9 +44,9 @@ void UpdateTrail(const FrameSample& sample, TrailState* state) {
     if (step > drivable + kJumpSlack_m)
       state->trail.clear();  // a line across the reset would be a path nobody drove
   }
-  const bool spaced =
-      state->trail.empty() || std::hypot(p.x - state->trail.back().x, p.y - state->trail.back().y) >=
-                                  TrailState::kTrailSpacing_m;
+  const bool spaced = state->trail.empty() ||
+                      std::hypot(p.x - state->trail.back().x, p.y - state->trail.back().y) >=
+                          TrailState::kTrailSpacing_m;
   if (spaced)
     state->trail.push_back(p);
   state->last_t = sample.t;

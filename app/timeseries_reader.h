@@ -16,7 +16,7 @@ namespace teleopsim::app {
 struct TimeseriesRow {
   double t = 0.0;
   std::string region;
-  control::Pose2 X_WV;  // CG
+  control::Pose2 X_WV;                                                 // CG
   double speed = 0.0, steer_wheel = 0.0, road_wheel = 0.0, cte = 0.0;  // m/s, rad, rad, m
   double tau1 = 0.0, tau2 = 0.0;                                       // transit, age, s
   double wind_across = 0.0;                                            // m/s

@@ -6,5 +6,6 @@ teleopsim_add_test(app_test
   run_command_test.cpp
   track_command_test.cpp
   vehicle_keys_test.cpp
+  video_test.cpp
   LIBS teleopsim_app)
 add_dependencies(app_test teleopsim)
