@@ -11,6 +11,7 @@ add_library(teleopsim_app STATIC
   process_pool.cpp
   progress.cpp
   render_command.cpp
+  report_command.cpp
   run_command.cpp
   run_keys.cpp
   run_output.cpp

@@ -99,7 +99,8 @@ int RunCli(int argc, char** argv) {
   maneuver->add_option("--out", maneuver_out, "output directory")->required();
 
   const std::vector<CommandRunner> runners = {AddRunCommand(app), AddSweepCommand(app),
-                                              AddTuneCommand(app), AddRenderCommand(app)};
+                                              AddTuneCommand(app), AddReportCommand(app),
+                                              AddRenderCommand(app)};
 
   ConfigOptions config_options;
   bool list = false;

@@ -11,6 +11,7 @@ using CommandRunner = std::function<int()>;
 CommandRunner AddRunCommand(CLI::App& app);
 CommandRunner AddSweepCommand(CLI::App& app);
 CommandRunner AddTuneCommand(CLI::App& app);
+CommandRunner AddReportCommand(CLI::App& app);
 CommandRunner AddRenderCommand(CLI::App& app);
 
 // creates `dir` and checks a file can be written there; throws with a clear message otherwise

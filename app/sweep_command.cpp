@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -23,6 +24,7 @@ struct SweepOptions {
   std::string modes = "all";
   std::vector<double> speeds_kmh = {14, 16, 18, 20, 22, 24, 26};
   int seeds = 1;
+  std::vector<double> delay_scales;  // empty: the paper's delays only
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   fs::path out;
 };
@@ -32,7 +34,19 @@ struct Cell {
   double speed_kmh;
   int seed;
   fs::path dir;
+  double delay_scale = 1.0;  // both links' delays multiplied by this
+  bool paper_grid = true;    // part of summary.csv (else only of delay_scale.csv)
 };
+
+// the --set assignments that scale both links; 0 removes the delays altogether
+std::vector<std::string> DelayScaleArguments(double scale) {
+  if (scale == 0.0) {
+    return {"--set", "delay.downlink.kind=constant", "--set", "delay.downlink.constant_s=0",
+            "--set", "delay.uplink.kind=constant",   "--set", "delay.uplink.constant_s=0"};
+  }
+  const std::string v = std::to_string(scale);
+  return {"--set", "delay.downlink.scale=" + v, "--set", "delay.uplink.scale=" + v};
+}
 
 std::vector<ModeInfo> ParseModes(const std::string& list) {
   std::vector<ModeInfo> modes;
@@ -74,18 +88,27 @@ std::string Read(const fs::path& file) {
   return s.str();
 }
 
-// one row per mode x speed x seed x region (and `lap`), DESIGN.md section 8
-std::string SummaryCsv(const std::vector<Cell>& cells) {
-  std::string csv = "mode,speed_kmh,seed,region,rms_cte_m,max_cte_m,time_s,mean_speed_mps,reset\n";
+// one row per mode x speed x seed x region (and `lap`), DESIGN.md section 8; with the delay
+// scale after the seed for the delay study
+std::string SummaryCsv(const std::vector<Cell>& cells, bool delay_study) {
+  std::string csv = delay_study ? "mode,speed_kmh,seed,delay_scale,region,rms_cte_m,max_cte_m,"
+                                  "time_s,mean_speed_mps,reset\n"
+                                : "mode,speed_kmh,seed,region,rms_cte_m,max_cte_m,time_s,"
+                                  "mean_speed_mps,reset\n";
   for (const Cell& c : cells) {
+    if (!delay_study && !c.paper_grid)
+      continue;
     const fs::path file = c.dir / "summary.json";
     if (!fs::exists(file))
       continue;
     const auto summary = nlohmann::json::parse(Read(file));
     auto row = [&](const nlohmann::json& m) {
+      char scale[32] = "";
+      if (delay_study)
+        std::snprintf(scale, sizeof scale, "%g,", c.delay_scale);
       char line[256];
-      std::snprintf(line, sizeof line, "%s,%g,%d,%s,%.6f,%.6f,%.4f,%.5f,%d\n", c.mode.name,
-                    c.speed_kmh, c.seed, m["region"].get<std::string>().c_str(),
+      std::snprintf(line, sizeof line, "%s,%g,%d,%s%s,%.6f,%.6f,%.4f,%.5f,%d\n", c.mode.name,
+                    c.speed_kmh, c.seed, scale, m["region"].get<std::string>().c_str(),
                     m["rms_cte_m"].get<double>(), m["max_cte_m"].get<double>(),
                     m["time_s"].get<double>(), m["mean_speed_mps"].get<double>(),
                     m["reset"].get<bool>() ? 1 : 0);
@@ -109,15 +132,30 @@ int Sweep(const SweepOptions& o) {
     throw std::runtime_error("--seeds must be >= 1");
   if (o.jobs < 1)
     throw std::runtime_error("--jobs must be >= 1");
+  for (double scale : o.delay_scales) {
+    if (!(scale >= 0.0 && scale <= 10.0)) {
+      throw std::runtime_error("--delay-scale: each must be in [0, 10]");
+    }
+  }
   const Config base = o.config.Resolve(BuildSchema());
   RequireWritableDirectory(o.out);
   base.WriteResolved(o.out);
 
   std::vector<Cell> cells;
+  const double max_speed = *std::max_element(o.speeds_kmh.begin(), o.speeds_kmh.end());
   for (const ModeInfo& m : modes) {
     for (double v : o.speeds_kmh) {
       for (int seed = 1; seed <= o.seeds; ++seed) {
         cells.push_back({m, v, seed, o.out / "runs" / CellName(m, v, seed)});
+        // the delay study runs at the highest speed only, where delays matter most
+        for (double scale : o.delay_scales) {
+          if (scale == 1.0 || v != max_speed)
+            continue;  // the paper's grid already has it
+          char suffix[32];
+          std::snprintf(suffix, sizeof suffix, "_ds%g", scale);
+          cells.push_back(
+              {m, v, seed, o.out / "runs" / (CellName(m, v, seed) + suffix), scale, false});
+        }
       }
     }
   }
@@ -140,8 +178,12 @@ int Sweep(const SweepOptions& o) {
                 c.dir.string()};
     const auto extra = o.config.AsArguments();
     job.args.insert(job.args.end(), extra.begin(), extra.end());
+    if (c.delay_scale != 1.0) {
+      const auto scaled = DelayScaleArguments(c.delay_scale);
+      job.args.insert(job.args.end(), scaled.begin(), scaled.end());
+    }
     job.log_file = (c.dir / "run.log").string();
-    job.label = CellName(c.mode, c.speed_kmh, c.seed);
+    job.label = c.dir.filename().string();
     jobs.push_back(job);
     job_cell.push_back(i);
   }
@@ -152,7 +194,10 @@ int Sweep(const SweepOptions& o) {
     progress.Step(jobs[j].label + (code == 0 ? "" : " FAILED (see run.log)"));
   });
   progress.Finish();
-  WriteFileAtomic(o.out / "summary.csv", SummaryCsv(cells));
+  WriteFileAtomic(o.out / "summary.csv", SummaryCsv(cells, false));
+  if (!o.delay_scales.empty()) {
+    WriteFileAtomic(o.out / "delay_scale.csv", SummaryCsv(cells, true));
+  }
   std::printf("wrote %s/summary.csv (%zu runs)\n", o.out.string().c_str(), cells.size());
   if (failed > 0) {
     std::fprintf(stderr, "teleopsim: error: %d run(s) failed; their run.log says why\n", failed);
@@ -170,6 +215,10 @@ CommandRunner AddSweepCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--speeds", options->speeds_kmh, "V_ref values, km/h")->delimiter(',');
   cmd->add_option("--seeds", options->seeds, "seeds 1..N per cell")->capture_default_str();
+  cmd->add_option("--delay-scale", options->delay_scales,
+                  "also run the highest speed with both links' delays scaled by each "
+                  "(e.g. 0,0.5,1,1.5,2): delay_scale.csv")
+      ->delimiter(',');
   cmd->add_option("--jobs", options->jobs, "worker processes")->capture_default_str();
   options->config.AddTo(*cmd);
   cmd->add_option("--out", options->out, "sweep directory")->required();

@@ -86,10 +86,31 @@ TEST(SweepCommand, RunsTheGridResumesAndIsReproducible) {
             Slurp(a / "runs/smith-stanley_22kmh_seed2/timeseries.csv"));
 }
 
+TEST(SweepCommand, DelayScaleStudyAtTheHighestSpeed) {
+  const fs::path out = FreshDir("sweep_scale");
+  const RunResult r = RunTeleopsim(
+      "sweep --modes smith-lookahead --speeds 18,22 --delay-scale 0,2 "
+      "--jobs 2 --set track.file=" +
+      kShort.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string csv = Slurp(out / "delay_scale.csv");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "mode,speed_kmh,seed,delay_scale,region,rms_cte_m,max_cte_m,time_s,mean_speed_mps,reset");
+  // the paper grid (scale 1, both speeds) and the scaled runs at 22 km/h only, 4 rows each
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * 4) << csv;
+  EXPECT_NE(csv.find("smith-lookahead,22,1,0,lap"), std::string::npos);
+  EXPECT_NE(csv.find("smith-lookahead,22,1,2,lap"), std::string::npos);
+  EXPECT_EQ(csv.find("smith-lookahead,18,1,2,lap"), std::string::npos);
+  // without delays the Smith mode drives exactly as the no-delay driver would
+  const std::string summary = Slurp(out / "summary.csv");
+  EXPECT_EQ(std::count(summary.begin(), summary.end(), '\n'), 1 + 2 * 4);
+}
+
 TEST(SweepCommand, BadGridFailsBeforeAnyWork) {
   for (const std::string& args :
        {std::string("--modes smith-lookahead,nope"), std::string("--modes nope"),
-        std::string("--speeds 0"), std::string("--seeds 0")}) {
+        std::string("--speeds 0"), std::string("--seeds 0"), std::string("--delay-scale -1")}) {
     const fs::path out = FreshDir("sweep_bad");
     const RunResult r = RunTeleopsim("sweep " + args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
