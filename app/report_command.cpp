@@ -30,7 +30,10 @@ int Report(const ReportOptions& o) {
   const fs::path script = fs::path(TELEOPSIM_SOURCE_DIR) / "tools/report.py";
   if (!fs::exists(script))
     throw std::runtime_error("missing " + script.string());
-  if (std::system("python3 -c 'import matplotlib, numpy' > /dev/null 2>&1") != 0) {
+  // Debian's python3 has the packages tools/setup installs; a pyenv or venv python3 first on
+  // PATH may not
+  const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  if (std::system((python + " -c 'import matplotlib, numpy' > /dev/null 2>&1").c_str()) != 0) {
     throw std::runtime_error(
         "the report needs python3 with matplotlib and numpy: apt-get install python3-matplotlib "
         "python3-numpy (or run tools/setup)");
@@ -64,7 +67,7 @@ int Report(const ReportOptions& o) {
       throw std::runtime_error("tuning failed; see " + tuning.string() + "/tune_*.log");
     }
   }
-  const std::string command = "python3 '" + script.string() + "' '" + o.sweep.string() + "'";
+  const std::string command = python + " '" + script.string() + "' '" + o.sweep.string() + "'";
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("tools/report.py failed");
   std::printf("report: %s/report.html\n", report.string().c_str());

@@ -16,3 +16,8 @@ add_subdirectory(physics)
 add_subdirectory(control)
 add_subdirectory(app)
 add_subdirectory(render)
+
+# the report generator on a synthetic sweep (Debian's python3: tools/setup installs matplotlib)
+find_program(TELEOPSIM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME tools.report_selftest
+         COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/report.py --selftest)
