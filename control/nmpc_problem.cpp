@@ -193,6 +193,14 @@ void NmpcProblem::Rollout(const Input& u, NmpcIterate* to) const {
   std::fill(to->lambda.begin(), to->lambda.end(), 0.0);
 }
 
+std::array<double, 2> NmpcProblem::PositionError(const double* x_terminal) const {
+  const double cr = std::cos(X_WR_.yaw);
+  const double sr = std::sin(X_WR_.yaw);
+  const double dx = x_terminal[kX] - X_WR_.x;
+  const double dy = x_terminal[kY] - X_WR_.y;
+  return {cr * dx + sr * dy, -sr * dx + cr * dy};
+}
+
 double NmpcProblem::CourseError(const double* x_terminal) const {
   const double rear_ratio = params_.cg_to_rear_m / params_.wheelbase_m;
   return x_terminal[kYaw] + std::atan(rear_ratio * std::tan(x_terminal[kDelta])) - X_WR_.yaw;
@@ -321,12 +329,7 @@ bool NmpcProblem::eval_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
              p.w_accel * x[s + kAccel] * x[s + kAccel] + p.w_speed * dv * dv;
   }
   const int t = StateIndex(n_);
-  const double cr = std::cos(X_WR_.yaw);
-  const double sr = std::sin(X_WR_.yaw);
-  const double dx = x[t + kX] - X_WR_.x;
-  const double dy = x[t + kY] - X_WR_.y;
-  const double lon = cr * dx + sr * dy;
-  const double lat = -sr * dx + cr * dy;
+  const auto [lon, lat] = PositionError(x + t);
   obj_value = dt_ * stage + p.w_lon * lon * lon + p.w_lat * lat * lat +
               2.0 * p.w_yaw * (1.0 - std::cos(CourseError(x + t)));
   return true;
@@ -350,10 +353,7 @@ bool NmpcProblem::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool new_x,
   const int t = StateIndex(n_);
   const double cr = std::cos(X_WR_.yaw);
   const double sr = std::sin(X_WR_.yaw);
-  const double dx = x[t + kX] - X_WR_.x;
-  const double dy = x[t + kY] - X_WR_.y;
-  const double lon = cr * dx + sr * dy;
-  const double lat = -sr * dx + cr * dy;
+  const auto [lon, lat] = PositionError(x + t);
   grad_f[t + kX] = 2.0 * (p.w_lon * lon * cr - p.w_lat * lat * sr);
   grad_f[t + kY] = 2.0 * (p.w_lon * lon * sr + p.w_lat * lat * cr);
   const double heading = 2.0 * p.w_yaw * std::sin(CourseError(x + t));

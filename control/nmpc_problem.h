@@ -150,6 +150,8 @@ class NmpcProblem final : public Ipopt::TNLP {
   void Invalidate(bool new_x);
   // Fills increments_ (values; with Jacobians if `jacobian`) at w unless cached.
   void EvaluateIncrements(const double* w, bool jacobian);
+  // Terminal position error in the reference's frame: longitudinal, lateral, m.
+  std::array<double, 2> PositionError(const double* x_terminal) const;
   // Terminal course (yaw + beta(delta)) minus the reference heading, rad.
   double CourseError(const double* x_terminal) const;
   // d beta / d delta and d^2 beta / d delta^2 of beta = atan(lR tan(delta) / L).
