@@ -98,8 +98,10 @@ class ClosedLoop {
         gain_(Gain(settings)),
         accumulators_(track.regions().size()),
         region_reset_(track.regions().size(), false) {
-    if (srpt())
+    if (srpt()) {
       srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
+      srpt_->RecordInputs(settings.nmpc_input_log);
+    }
     end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
   }

@@ -65,6 +65,8 @@ struct RunSettings {
   // test hook (no configuration key): from this time on, this many NMPC solves fail
   double forced_failures_at_s = -1.0;
   int forced_failures = 0;
+  // benchmark hook (no configuration key): every NMPC solve's inputs are appended here
+  control::NmpcInputLog* nmpc_input_log = nullptr;
   double reset_cte_m = 2.5;  // a region past this is reset at its end
   double reset_heading_deg = 60.0;
   double lost_cte_m = 8.0;  // past this the region ends at once

@@ -13,6 +13,12 @@ SrptController::SrptController(const SrptControllerParams& params, double plant_
       nmpc_(params.nmpc),
       estimator_(params.estimator) {}
 
+void SrptController::RecordInputs(NmpcInputLog* log) {
+  log_ = log;
+  if (log_ != nullptr)
+    log_->params = params_.nmpc;
+}
+
 void SrptController::Reset() {
   nmpc_.Reset();
   estimator_.Reset();
@@ -36,7 +42,10 @@ SrptController::Output SrptController::Step(const physics::VehicleState& state,
       m.yaw_rate_offset = estimator_.yaw_rate_offset();
       m.lateral_velocity = estimator_.lateral_velocity_offset();
     }
-    last_ = nmpc_.Solve(m, {newest.X_WR, newest.v_ref});
+    const NmpcReference reference{newest.X_WR, newest.v_ref};
+    if (log_ != nullptr)
+      log_->inputs.emplace_back(m, reference);
+    last_ = nmpc_.Solve(m, reference);
     out.solve = &last_;
   }
   out.road_wheel_cmd = last_.road_wheel_cmd;

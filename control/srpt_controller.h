@@ -1,5 +1,8 @@
 #pragma once
 
+#include <utility>
+#include <vector>
+
 #include "control/disturbance_estimator.h"
 #include "control/messages.h"
 #include "control/nmpc.h"
@@ -21,6 +24,12 @@ struct SrptControllerParams {
   double steer_ratio = 16.0;         // steering-wheel angle / road-wheel angle of the car
 };
 
+// Every solve's inputs, for replaying a run's NMPC load in a benchmark.
+struct NmpcInputLog {
+  NmpcParams params;
+  std::vector<std::pair<NmpcMeasurement, NmpcReference>> inputs;
+};
+
 class SrptController {
  public:
   SrptController(const SrptControllerParams& params, double plant_dt);
@@ -36,6 +45,8 @@ class SrptController {
   const NmpcStats& stats() const { return nmpc_.stats(); }
   // test hook: the next `count` solves fail
   void ForceFailures(int count) { nmpc_.ForceFailures(count); }
+  // benchmark hook: append every solve's inputs to `log` (nullptr: off)
+  void RecordInputs(NmpcInputLog* log);
 
  private:
   SrptControllerParams params_;
@@ -45,6 +56,7 @@ class SrptController {
   Nmpc nmpc_;
   DisturbanceEstimator estimator_;
   NmpcOutput last_;
+  NmpcInputLog* log_ = nullptr;
 };
 
 }  // namespace teleopsim::control

@@ -1,8 +1,9 @@
 # Google Benchmarks: performance figures are printed here, never asserted by timed unit tests.
 add_executable(teleopsim-bench
   nmpc_bench.cpp
+  nmpc_replay_bench.cpp
   render_bench.cpp
   track_bench.cpp
   vehicle_bench.cpp)
-target_link_libraries(teleopsim-bench PRIVATE teleopsim_physics teleopsim_control teleopsim_render
+target_link_libraries(teleopsim-bench PRIVATE teleopsim_app
                       benchmark::benchmark benchmark::benchmark_main)
