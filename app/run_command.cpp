@@ -10,6 +10,7 @@
 #include "app/run_output.h"
 #include "app/vehicle_keys.h"
 #include "app/video_output.h"
+#include "control/delay_model.h"
 
 namespace teleopsim::app {
 
@@ -66,6 +67,15 @@ int Run(const RunOptions& o) {
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
   if (o.video.any())
     ValidateVideoOptions(o.video, o.out, settings.max_time_s);
+  // a delay model the keys' ranges allow but the model cannot sample fails here, not mid-run
+  for (const auto& [link, delays] : {std::pair{"delay.downlink", &settings.downlink},
+                                     std::pair{"delay.uplink", &settings.uplink}}) {
+    try {
+      control::DelayModel(*delays, 0);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("keys '") + link + ".*': " + e.what());
+    }
+  }
   RequireWritableDirectory(o.out);
 
   std::optional<FrameWriter> frames;

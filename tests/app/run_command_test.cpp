@@ -48,6 +48,8 @@ TEST(RunCommand, BadInputFailsBeforeAnyWork) {
            {"--mode delay-stanley --speed 0", "run.speed_kmh"},
            {"--mode delay-stanley --speed 61", "run.speed_kmh"},
            {"--mode delay-stanley --speed 20 --set nosuch.key=1", "nosuch.key"},
+           {"--mode delay-stanley --speed 20 --set delay.downlink.gev_mu_s=0.001",
+            "delay.downlink"},
        }) {
     const fs::path out = FreshDir("run_bad");
     const RunResult r = RunTeleopsim("run " + c.args + " --out " + out.string());
