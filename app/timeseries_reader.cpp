@@ -292,21 +292,9 @@ FrameSample RecordedRun::SampleAt(double t) const {
                        [](double time, const TimeseriesRow& r) { return time < r.t; });
   // the row at or before t (the first row before it starts)
   const TimeseriesRow& a = next == rows_.begin() ? rows_.front() : *(next - 1);
-  FrameSample f;
+  FrameSample f = a;
   f.t = t;
-  f.X_WV = a.X_WV;
-  f.speed = a.speed;
   f.v_ref = v_ref_mps_;
-  f.steer_wheel = a.steer_wheel;
-  f.road_wheel = a.road_wheel;
-  f.cte = a.cte;
-  f.region = a.region;
-  f.tau1 = a.tau1;
-  f.tau2 = a.tau2;
-  f.wind_across = a.wind_across;
-  f.delayed = a.delayed;
-  f.predicted = a.predicted;
-  f.reference = a.reference;
   if (next != rows_.begin() && next != rows_.end() && !Jumped(a, *next)) {
     const TimeseriesRow& b = *next;
     const double alpha = (t - a.t) / (b.t - a.t);

@@ -12,16 +12,9 @@
 
 namespace teleopsim::app {
 
-// One 100 Hz row of timeseries.csv: what a frame needs of it, in SI units.
-struct TimeseriesRow {
-  double t = 0.0;
-  std::string region;
-  control::Pose2 X_WV;                                                 // CG
-  double speed = 0.0, steer_wheel = 0.0, road_wheel = 0.0, cte = 0.0;  // m/s, rad, rad, m
-  double tau1 = 0.0, tau2 = 0.0;                                       // transit, age, s
-  double wind_across = 0.0;                                            // m/s
-  std::optional<control::Pose2> delayed, predicted, reference;
-};
+// A 100 Hz row of timeseries.csv is read as the FrameSample it logged (SI units); the run's
+// V_ref and the NMPC paths are filled in when a frame is sampled.
+using TimeseriesRow = FrameSample;
 
 // One row of nmpc.csv: when the solve ran and the path it predicted.
 struct NmpcSolve {

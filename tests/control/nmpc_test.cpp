@@ -18,6 +18,7 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc_problem.h"
+#include "tests/control/reference_path.h"
 
 namespace teleopsim::control {
 namespace {
@@ -47,72 +48,15 @@ constexpr double kWrapTol = 1e-8;
 
 constexpr double kSpeed = 26.0 / 3.6;  // m/s
 constexpr double kDt = 0.02;           // NMPC period, s
-constexpr double kPathStep = 0.01;     // m
 constexpr double kLookahead = 1.0;     // reference this far ahead at V_ref, s
 constexpr auto kConstantSpeed = [](double) { return kSpeed; };
 
-// A path from its curvature profile, integrated by the midpoint rule every kPathStep; poses
-// carry the tangent heading (the CG's course when the car follows it).
-class TestPath {
- public:
-  TestPath(const std::function<double(double)>& curvature, double length, const Pose2& start) {
-    Pose2 p = start;
-    poses_.push_back(p);
-    for (double s = 0.0; s < length; s += kPathStep) {
-      const double k_mid = curvature(s + 0.5 * kPathStep);
-      const double yaw_mid = p.yaw + 0.5 * kPathStep * k_mid;
-      p.x += kPathStep * std::cos(yaw_mid);
-      p.y += kPathStep * std::sin(yaw_mid);
-      p.yaw += kPathStep * k_mid;
-      poses_.push_back(p);
-    }
-  }
+using testing_path::ReferencePath;
 
-  // Closest sample within 20 m of the hint.
-  std::size_t Closest(const Pose2& X, std::size_t hint) const {
-    const std::size_t window = static_cast<std::size_t>(20.0 / kPathStep);
-    const std::size_t lo = hint > window ? hint - window : 0;
-    const std::size_t hi = std::min(poses_.size(), hint + window);
-    std::size_t best = lo;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = lo; i < hi; ++i) {
-      const double d = std::hypot(poses_[i].x - X.x, poses_[i].y - X.y);
-      if (d < best_d) {
-        best_d = d;
-        best = i;
-      }
-    }
-    return best;
-  }
-
-  const Pose2& back() const { return poses_.back(); }
-
-  // Signed lateral offset of X from sample i, left positive.
-  double CrossTrack(const Pose2& X, std::size_t i) const {
-    const Pose2& p = poses_[i];
-    return -std::sin(p.yaw) * (X.x - p.x) + std::cos(p.yaw) * (X.y - p.y);
-  }
-
-  // The reference-pose decider without delay: distance V * lookahead ahead of the closest point.
-  Pose2 Reference(std::size_t closest, double v) const {
-    const auto ahead = static_cast<std::size_t>(std::lround(v * kLookahead / kPathStep));
-    return poses_[std::min(poses_.size() - 1, closest + ahead)];
-  }
-
- private:
-  std::vector<Pose2> poses_;
-};
-
-// Steady state of the kinematic model on a circle of radius R: road-wheel angle and slip.
+// Steady state of the NMPC's model on a circle of radius R: road-wheel angle and slip.
 std::pair<double, double> SteadyTurn(double radius) {
   const NmpcParams p;
-  const double rho = p.cg_to_rear_m / p.wheelbase_m;
-  // CG curvature = cos(beta) tan(delta) / L = 1 / R, with tan(beta) = rho tan(delta).
-  double t = p.wheelbase_m / radius;
-  for (int i = 0; i < 50; ++i) {
-    t = p.wheelbase_m / radius * std::sqrt(1.0 + rho * rho * t * t);
-  }
-  return {std::atan(t), std::atan(rho * t)};
+  return testing_path::SteadyTurn(p.wheelbase_m, p.cg_to_rear_m, radius);
 }
 
 struct LoopResult {
@@ -126,7 +70,7 @@ struct LoopResult {
 // The NMPC at 50 Hz on the kinematic model (1 ms steps, its rate-limited actuator). The model's
 // speed loop v' = k (target - v) gets target = v + a / k, so it starts each period at the
 // requested acceleration a and reaches v + a dt (1 - k dt / 2): never above the plan's v_1.
-LoopResult RunLoop(Nmpc* nmpc, const TestPath& path, KinematicState state,
+LoopResult RunLoop(Nmpc* nmpc, const ReferencePath& path, KinematicState state,
                    const std::function<double(double)>& v_ref, int steps,
                    const std::function<Pose2(const Pose2&)>& wrap = nullptr) {
   const KinematicModelParams plant;
@@ -137,7 +81,7 @@ LoopResult RunLoop(Nmpc* nmpc, const TestPath& path, KinematicState state,
     hint = path.Closest(state.X_WV, hint);
     result.max_cte = std::max(result.max_cte, std::abs(path.CrossTrack(state.X_WV, hint)));
     NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
-    NmpcReference r{path.Reference(hint, v_ref(t)), v_ref(t)};
+    NmpcReference r{path.Reference(hint, v_ref(t) * kLookahead), v_ref(t)};
     if (wrap) {
       m.X_WV = wrap(m.X_WV);
       r.X_WR = wrap(r.X_WR);
@@ -159,7 +103,7 @@ LoopResult RunLoop(Nmpc* nmpc, const TestPath& path, KinematicState state,
 // The circle of radius 10 m (the benchmark's), entered in its steady state.
 struct Circle {
   static constexpr double kRadius = 10.0;
-  TestPath path{[](double) { return 1.0 / kRadius; }, 200.0, {0.0, 0.0, 0.0}};
+  ReferencePath path{[](double) { return 1.0 / kRadius; }, 200.0, {0.0, 0.0, 0.0}};
   KinematicState Start() const {
     const auto [delta, beta] = SteadyTurn(kRadius);
     return {{0.0, 0.0, -beta}, kSpeed, delta};
@@ -542,7 +486,7 @@ TEST(NmpcClosedLoop, TracksALaneChange) {
   constexpr double kLength = 40.0;
   constexpr double kOffset = 3.5;
   const double kappa0 = 2.0 * std::numbers::pi * kOffset / (kLength * kLength);
-  const TestPath path(
+  const ReferencePath path(
       [&](double s) {
         return s > 30.0 && s < 30.0 + kLength
                    ? kappa0 * std::sin(2.0 * std::numbers::pi * (s - 30.0) / kLength)

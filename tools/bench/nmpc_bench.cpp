@@ -16,6 +16,7 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc.h"
+#include "tests/control/reference_path.h"
 
 namespace {
 
@@ -23,8 +24,8 @@ using namespace teleopsim::control;
 
 constexpr double kSpeed = 26.0 / 3.6;   // m/s
 constexpr double kDt = 0.02;            // NMPC period, s
+constexpr double kLookahead = 1.0;      // reference this far ahead at V_ref, s
 constexpr int kSolves = 1000;           // 20 s
-constexpr double kPathStep = 0.01;      // m
 constexpr double kRadius = 10.0;        // m
 constexpr double kCircleEnd = 90.0;     // m of path
 constexpr double kRampEnd = 100.0;      // curvature back to 0 over 10 m
@@ -41,61 +42,16 @@ double Curvature(double s) {
   return kSlalomKappa * std::sin(2.0 * std::numbers::pi * (s - kRampEnd) / kSlalomPeriod);
 }
 
-// The path sampled every kPathStep (midpoint rule), tangent headings.
-class Path {
- public:
-  Path() {
-    Pose2 p;
-    poses_.push_back(p);
-    for (double s = 0.0; s < kSpeed * (kSolves * kDt + 2.0); s += kPathStep) {
-      const double k = Curvature(s + 0.5 * kPathStep);
-      const double yaw_mid = p.yaw + 0.5 * kPathStep * k;
-      p.x += kPathStep * std::cos(yaw_mid);
-      p.y += kPathStep * std::sin(yaw_mid);
-      p.yaw += kPathStep * k;
-      poses_.push_back(p);
-    }
-  }
-  std::size_t Closest(const Pose2& X, std::size_t hint) const {
-    const std::size_t window = static_cast<std::size_t>(10.0 / kPathStep);
-    std::size_t best = hint;
-    double best_d = std::numeric_limits<double>::infinity();
-    for (std::size_t i = hint > window ? hint - window : 0;
-         i < std::min(poses_.size(), hint + window); ++i) {
-      const double d = std::hypot(poses_[i].x - X.x, poses_[i].y - X.y);
-      if (d < best_d) {
-        best_d = d;
-        best = i;
-      }
-    }
-    return best;
-  }
-  double CrossTrack(const Pose2& X, std::size_t i) const {
-    const Pose2& p = poses_[i];
-    return -std::sin(p.yaw) * (X.x - p.x) + std::cos(p.yaw) * (X.y - p.y);
-  }
-  Pose2 Reference(std::size_t i) const {
-    return poses_[std::min(poses_.size() - 1, i + static_cast<std::size_t>(kSpeed / kPathStep))];
-  }
-
- private:
-  std::vector<Pose2> poses_;
-};
-
 double Quantile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
 }
 
-// Steady turn of the kinematic model on the circle: road-wheel angle and slip.
+// Steady turn of the kinematic model on the circle.
 KinematicState SteadyStart() {
   const KinematicModelParams p;
-  const double rho = p.cg_to_rear_m / p.wheelbase_m;
-  double t = p.wheelbase_m / kRadius;
-  for (int i = 0; i < 50; ++i) {
-    t = p.wheelbase_m / kRadius * std::sqrt(1.0 + rho * rho * t * t);
-  }
-  return {{0.0, 0.0, -std::atan(rho * t)}, kSpeed, std::atan(t)};
+  const auto [delta, beta] = testing_path::SteadyTurn(p.wheelbase_m, p.cg_to_rear_m, kRadius);
+  return {{0.0, 0.0, -beta}, kSpeed, delta};
 }
 
 // One closed loop; `shadow`, if given, solves every sample to convergence from the same inputs
@@ -113,7 +69,7 @@ struct Loop {
 };
 
 Loop RunLoop(const NmpcParams& params, bool with_shadow) {
-  static const Path path;
+  static const testing_path::ReferencePath path(Curvature, kSpeed * (kSolves * kDt + 2.0));
   const KinematicModelParams plant;
   Nmpc nmpc(params);
   std::optional<Nmpc> shadow;
@@ -129,7 +85,7 @@ Loop RunLoop(const NmpcParams& params, bool with_shadow) {
     hint = path.Closest(state.X_WV, hint);
     loop.max_cte_m = std::max(loop.max_cte_m, std::abs(path.CrossTrack(state.X_WV, hint)));
     const NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
-    const NmpcReference r{path.Reference(hint), kSpeed};
+    const NmpcReference r{path.Reference(hint, kSpeed * kLookahead), kSpeed};
     const NmpcOutput out = nmpc.Solve(m, r);
     if (shadow) {
       const NmpcOutput best = shadow->Solve(m, r);
