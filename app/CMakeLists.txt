@@ -19,6 +19,9 @@ add_library(teleopsim_app STATIC
   scene_builder.cpp
   sweep_command.cpp
   config_text.cpp
+  csv_cursor.cpp
+  human_input.cpp
+  run_setup.cpp
   timeseries_reader.cpp
   track_report.cpp
   tune_command.cpp

@@ -10,6 +10,7 @@
 #include "control/delay_channel.h"
 #include "control/drivers.h"
 #include "control/gains_table.h"
+#include "control/human_operator.h"
 #include "control/kinematic_model.h"
 #include "control/reference_pose_decider.h"
 #include "control/srpt_controller.h"
@@ -77,9 +78,10 @@ struct Accumulator {
 class ClosedLoop {
  public:
   ClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-             const RunSettings& settings, bool profile, const FrameHook& frames)
+             const RunSettings& settings, bool profile, FrameHook frames, HumanSteer human)
       : track_(track),
-        frames_(frames),
+        frames_(std::move(frames)),
+        human_steer_(std::move(human)),
         params_(vehicle),
         settings_(settings),
         profile_(profile),
@@ -94,19 +96,34 @@ class ClosedLoop {
         lookahead_(settings.lookahead_k2_s, MaxRoadWheel(vehicle)),
         stanley_(vehicle.cg_to_front_m, MaxRoadWheel(vehicle)),
         decider_(settings.decider_horizon_s, vehicle.cg_to_front_m),
+        human_({.max_road_wheel_rad = MaxRoadWheel(vehicle), .wheelbase_m = vehicle.wheelbase()}),
         v_ref_(settings.speed_kmh * kKmh),
         gain_(Gain(settings)),
         accumulators_(track.regions().size()),
         region_reset_(track.regions().size(), false) {
+    if (settings.mode.human && !human_steer_) {
+      throw std::invalid_argument(std::string("mode ") + settings.mode.name +
+                                  " needs a person (teleopsim-gui) or a recorded human input");
+    }
     if (srpt()) {
       srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
       srpt_->RecordInputs(settings.nmpc_input_log);
     }
     end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
+    steps_ = std::lround(settings_.max_time_s / settings_.dt);
+    csv_ = kTimeseriesHeader;
+    nmpc_csv_ = kNmpcHeader;
+    human_csv_ = kHumanInputHeader;
+    wall_start_ = Clock::now();
   }
 
-  RunResult Run();
+  bool Step();
+  bool done() const { return done_; }
+  double time() const { return vehicle_.state().t; }
+  FrameSample Sample() const { return MakeSample(vehicle_.state().t, Project()); }
+  const std::vector<double>& solve_ms() const { return solve_ms_; }
+  RunResult Finish();
 
  private:
   static double MaxRoadWheel(const physics::VehicleParams& p) {
@@ -157,18 +174,25 @@ class ClosedLoop {
   physics::VehicleCommand ControlVehicle(const Command& command, double t);
   void RecordSolve(double t, const control::NmpcOutput& solve);
   void Record(double t, const physics::TrackProjection& proj);
-  void EmitFrame(double t, const physics::TrackProjection& proj);
+  physics::TrackProjection Project() const;
+  FrameSample MakeSample(double t, const physics::TrackProjection& proj) const;
+  void EmitFrames(const physics::TrackProjection& proj);
+  // with --profile, adds the time since the previous lap to `phase`
+  void Lap(int phase);
   // returns false when the run is over
   bool CheckRegions(const physics::TrackProjection& proj);
 
+  using Clock = std::chrono::steady_clock;
+
   const physics::Track& track_;
-  const FrameHook& frames_;
+  const FrameHook frames_;
+  const HumanSteer human_steer_;
   long next_frame_ = 0;
   std::size_t next_extra_ = 0;
   std::vector<control::Pose2> nmpc_path_;  // the latest solve's, for frames
   bool failures_forced_ = false;
-  const physics::VehicleParams& params_;
-  const RunSettings& settings_;
+  const physics::VehicleParams params_;
+  const RunSettings settings_;
   const bool profile_;
   physics::Environment environment_;
   physics::Vehicle vehicle_;
@@ -179,10 +203,17 @@ class ClosedLoop {
   control::LookaheadDriver lookahead_;
   control::StanleyDriver stanley_;
   control::ReferencePoseDecider decider_;
+  control::HumanOperator human_;
   std::optional<control::SrptController> srpt_;
   const double v_ref_;
   const double gain_;
   double end_s_ = 0.0;
+  long steps_ = 0;  // the max_time_s budget
+  long n_ = 0;      // plant steps taken
+  long operator_tick_ = 0;
+  bool done_ = false;
+  bool finished_ = false;
+  Clock::time_point wall_start_, phase_start_;
 
   double s_hint_ = 0.0;
   int furthest_region_ = 0;
@@ -198,6 +229,7 @@ class ClosedLoop {
   Pose2 reference_;  // the reference pose the vehicle tracks
   std::string csv_;
   std::string nmpc_csv_;
+  std::string human_csv_;
   std::vector<double> solve_ms_;
   RunTiming timing_;
 };
@@ -238,10 +270,23 @@ const StateFrame& ClosedLoop::ReceiveFrame(double t) {
 Command ClosedLoop::Operate(const StateFrame& frame, double t) {
   shown_ = frame.X_WV;
   Command command{t, 0.0, v_ref_, {}};
+  const double steer = settings_.mode.human ? human_steer_(t) : 0.0;
+  if (settings_.mode.human) {
+    char row[64];
+    std::snprintf(row, sizeof row, "%.3f,%.17g\n", t, steer);
+    human_csv_ += row;
+  }
   if (srpt()) {
     // the round trip the operator knows: the constant uplink plus the frame's age
     const double tau = (settings_.mode.delayed ? smith_.params().tau1_s : 0.0) + tau2_age_;
-    command.X_WR = decider_.Decide(track_, frame.X_WV, frame.speed, tau);
+    command.X_WR =
+        settings_.mode.human
+            ? human_.ReferencePose(frame.X_WV, decider_.LookaheadDistance(frame.speed, tau), steer)
+            : decider_.Decide(track_, frame.X_WV, frame.speed, tau);
+    return command;
+  }
+  if (settings_.mode.driver == DriverKind::kHumanSteering) {
+    command.road_wheel = human_.RoadWheel(steer);
     return command;
   }
   Pose2 pose = frame.X_WV;
@@ -322,7 +367,12 @@ void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
   csv_ += row;
 }
 
-void ClosedLoop::EmitFrame(double t, const physics::TrackProjection& proj) {
+physics::TrackProjection ClosedLoop::Project() const {
+  const VehicleState& v = vehicle_.state();
+  return track_.ProjectNear(v.p_WB.head<2>(), v.yaw, s_hint_);
+}
+
+FrameSample ClosedLoop::MakeSample(double t, const physics::TrackProjection& proj) const {
   const VehicleState& v = vehicle_.state();
   const physics::CenterlinePoint c = track_.At(proj.s);
   FrameSample f;
@@ -345,7 +395,30 @@ void ClosedLoop::EmitFrame(double t, const physics::TrackProjection& proj) {
     f.reference = reference_;
     f.nmpc_path = nmpc_path_;
   }
-  frames_.on_frame(f);
+  return f;
+}
+
+void ClosedLoop::EmitFrames(const physics::TrackProjection& proj) {
+  // frames at exact simulated times k / rate and the extra times (the first step past each)
+  const double t = vehicle_.state().t;
+  const bool frame_due =
+      frames_.rate_hz > 0.0 && FrameDue(static_cast<double>(next_frame_) / frames_.rate_hz, t);
+  const bool extra_due =
+      next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t);
+  if (!frame_due && !extra_due)
+    return;
+  frames_.on_frame(MakeSample(t, proj));
+  next_frame_ += frame_due ? 1 : 0;
+  while (next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t))
+    ++next_extra_;
+}
+
+void ClosedLoop::Lap(int phase) {
+  if (!profile_)
+    return;
+  const auto now = Clock::now();
+  timing_.phase_s[phase] += std::chrono::duration<double>(now - phase_start_).count();
+  phase_start_ = now;
 }
 
 bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj) {
@@ -374,115 +447,124 @@ bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj) {
   return proj.s < end_s_ - kEndMargin;
 }
 
-RunResult ClosedLoop::Run() {
-  using Clock = std::chrono::steady_clock;
-  const auto wall_start = Clock::now();
-  auto phase_start = wall_start;
-  auto lap = [&](int phase) {
-    if (!profile_)
-      return;
-    const auto now = Clock::now();
-    timing_.phase_s[phase] += std::chrono::duration<double>(now - phase_start).count();
-    phase_start = now;
-  };
+bool ClosedLoop::Step() {
+  if (done_)
+    return false;
   const double dt = settings_.dt;
-  const long steps = std::lround(settings_.max_time_s / dt);
+  const long n = n_++;
+  const double t = static_cast<double>(n) * dt;
+  if (profile_)
+    phase_start_ = Clock::now();
+  // the 30 Hz blocks run at steps round(k / rate), an exact integer schedule
   const long steps_per_second = std::lround(1.0 / dt);
-  const auto record_every = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * dt)));
-  long operator_tick = 0;
-  bool finished = false;
-  csv_ = kTimeseriesHeader;
-  nmpc_csv_ = kNmpcHeader;
-  for (long n = 0; n < steps; ++n) {
-    const double t = static_cast<double>(n) * dt;
-    if (profile_)
-      phase_start = Clock::now();
-    // the 30 Hz blocks run at steps round(k / rate), an exact integer schedule
-    const bool operator_step =
-        n == (operator_tick * steps_per_second * 2 + std::lround(settings_.operator_rate_hz)) /
-                 (2 * std::lround(settings_.operator_rate_hz));
-    if (operator_step) {
-      ++operator_tick;
-      // sense: the vehicle's 30 Hz state sampler
-      downlink_.Send(Frame(), t);
-      lap(0);
-      // downlink: the newest frame that has arrived
-      const StateFrame& frame = ReceiveFrame(t);
-      lap(1);
-      // operator: the driver model on the pose it is shown
-      const Command command = Operate(frame, t);
-      lap(2);
-      // uplink: the command leaves; it acts tau1 later
-      SendCommand(command, t);
-      lap(3);
-    }
-    // vehicle controller: the newest command that has arrived; the speed loop (modes 1-6) or
-    // the NMPC at 50 Hz (SRPT)
-    const physics::VehicleCommand vehicle_command =
-        ControlVehicle(*uplink_.Receive(t + kArrivalSlack), t);
-    lap(4);
-    // plant: one 1 ms step of the car
-    vehicle_.Step(vehicle_command);
-    lap(5);
-    // record: metrics every step, a timeseries row at 100 Hz, the region and reset rules
-    const VehicleState& after = vehicle_.state();
-    const physics::TrackProjection proj =
-        track_.ProjectNear(after.p_WB.head<2>(), after.yaw, s_hint_);
-    s_hint_ = proj.s;
-    if ((n + 1) % record_every == 0)
-      Record(after.t, proj);
-    // frames at exact simulated times k / rate and the extra times (the first step past each)
-    const bool frame_due = frames_.rate_hz > 0.0 &&
-                           FrameDue(static_cast<double>(next_frame_) / frames_.rate_hz, after.t);
-    const bool extra_due = next_extra_ < frames_.extra_times.size() &&
-                           FrameDue(frames_.extra_times[next_extra_], after.t);
-    if (frame_due || extra_due) {
-      EmitFrame(after.t, proj);
-      next_frame_ += frame_due ? 1 : 0;
-      while (next_extra_ < frames_.extra_times.size() &&
-             FrameDue(frames_.extra_times[next_extra_], after.t)) {
-        ++next_extra_;
-      }
-    }
-    const int resets_before = resets_;
-    const bool more = CheckRegions(proj);
-    // a step that ended in a reset counts for no region: the car has been moved
-    if (resets_ == resets_before) {
-      const int region = track_.RegionAt(proj.s);
-      accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
-      lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
-    }
-    lap(6);
-    if (!more) {
-      finished = true;  // every region driven (the last one possibly ending in a reset)
-      break;
-    }
+  const long rate = std::lround(settings_.operator_rate_hz);
+  if (n == (operator_tick_ * steps_per_second * 2 + rate) / (2 * rate)) {
+    ++operator_tick_;
+    // sense: the vehicle's 30 Hz state sampler
+    downlink_.Send(Frame(), t);
+    Lap(0);
+    // downlink: the newest frame that has arrived
+    const StateFrame& frame = ReceiveFrame(t);
+    Lap(1);
+    // operator: the driver model (or the person) on the pose it is shown
+    const Command command = Operate(frame, t);
+    Lap(2);
+    // uplink: the command leaves; it acts tau1 later
+    SendCommand(command, t);
+    Lap(3);
   }
+  // vehicle controller: the newest command that has arrived; the speed loop (modes 1-6) or
+  // the NMPC at 50 Hz (SRPT)
+  const physics::VehicleCommand vehicle_command =
+      ControlVehicle(*uplink_.Receive(t + kArrivalSlack), t);
+  Lap(4);
+  // plant: one 1 ms step of the car
+  vehicle_.Step(vehicle_command);
+  Lap(5);
+  // record: metrics every step, a timeseries row at 100 Hz, frames, the region and reset rules
+  const VehicleState& after = vehicle_.state();
+  const physics::TrackProjection proj = Project();
+  s_hint_ = proj.s;
+  const auto record_every = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * dt)));
+  if ((n + 1) % record_every == 0)
+    Record(after.t, proj);
+  EmitFrames(proj);
+  const int resets_before = resets_;
+  const bool more = CheckRegions(proj);
+  // a step that ended in a reset counts for no region: the car has been moved
+  if (resets_ == resets_before) {
+    const int region = track_.RegionAt(proj.s);
+    accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+    lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+  }
+  Lap(6);
+  // every region driven (the last one possibly ending in a reset), or out of time
+  finished_ = !more;
+  done_ = !more || n_ >= steps_;
+  return !done_;
+}
+
+RunResult ClosedLoop::Finish() {
+  done_ = true;
   RunResult result;
   for (std::size_t r = 0; r < track_.regions().size(); ++r) {
     result.regions.push_back(accumulators_[r].Finish(track_.regions()[r].name, region_reset_[r]));
   }
   result.lap = lap_.Finish("lap", resets_ > 0);
   result.resets = resets_;
-  result.finished = finished;
+  result.finished = finished_;
   result.timeseries_csv = std::move(csv_);
+  if (settings_.mode.human)
+    result.human_input_csv = std::move(human_csv_);
   if (srpt_) {
     result.nmpc_csv = std::move(nmpc_csv_);
     result.nmpc = srpt_->stats();
-    result.timing.solve_ms = std::move(solve_ms_);
   }
   timing_.sim_s = vehicle_.state().t;
-  timing_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  timing_.solve_ms = std::move(result.timing.solve_ms);
+  timing_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  timing_.solve_ms = std::move(solve_ms_);
   result.timing = std::move(timing_);
   return result;
 }
 
 }  // namespace
 
+struct ClosedLoopRun::Impl : ClosedLoop {
+  using ClosedLoop::ClosedLoop;
+};
+
+ClosedLoopRun::ClosedLoopRun(const physics::Track& track, const physics::VehicleParams& vehicle,
+                             const RunSettings& settings, bool profile, FrameHook frames,
+                             HumanSteer human)
+    : impl_(std::make_unique<Impl>(track, vehicle, settings, profile, std::move(frames),
+                                   std::move(human))) {}
+ClosedLoopRun::~ClosedLoopRun() = default;
+bool ClosedLoopRun::Step() {
+  return impl_->Step();
+}
+bool ClosedLoopRun::done() const {
+  return impl_->done();
+}
+double ClosedLoopRun::time() const {
+  return impl_->time();
+}
+FrameSample ClosedLoopRun::Sample() const {
+  return impl_->Sample();
+}
+const std::vector<double>& ClosedLoopRun::solve_ms() const {
+  return impl_->solve_ms();
+}
+RunResult ClosedLoopRun::Finish() {
+  return impl_->Finish();
+}
+
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-                        const RunSettings& settings, bool profile, const FrameHook& frames) {
-  return ClosedLoop(track, vehicle, settings, profile, frames).Run();
+                        const RunSettings& settings, bool profile, const FrameHook& frames,
+                        HumanSteer human) {
+  ClosedLoopRun run(track, vehicle, settings, profile, frames, std::move(human));
+  while (run.Step()) {
+  }
+  return run.Finish();
 }
 
 }  // namespace teleopsim::app

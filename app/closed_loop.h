@@ -2,6 +2,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,8 +41,9 @@ struct RunResult {
   int resets = 0;
   bool finished = false;  // reached the end of the track (or end_s) within max_time_s
   std::string timeseries_csv;
-  std::string nmpc_csv;     // SRPT: one row per solve, kNmpcHeader
-  control::NmpcStats nmpc;  // SRPT: solve and fallback counts
+  std::string nmpc_csv;         // SRPT: one row per solve, kNmpcHeader
+  std::string human_input_csv;  // human modes: kHumanInputHeader, one row per operator tick
+  control::NmpcStats nmpc;      // SRPT: solve and fallback counts
   RunTiming timing;
 };
 
@@ -84,9 +86,45 @@ inline bool FrameDue(double t_frame, double t) {
 // The timeseries columns of DESIGN.md section 8, in order.
 extern const char* const kTimeseriesHeader;
 
+// The person's steering value in the human modes, in [-1, 1], asked at every operator tick
+// (30 Hz) with the tick's time in s: the GUI's keyboard or gamepad, or a recorded input.
+using HumanSteer = std::function<double(double t)>;
+
+// human_input.csv: the person's steering value at every operator tick of a human mode.
+inline constexpr const char* kHumanInputHeader = "t,steer\n";
+
 // One closed-loop run of the settings' mode over the track (DESIGN.md sections 1 and 8): the
-// multi-rate loop over the 1 ms plant step. `profile` times every phase.
+// multi-rate loop over the 1 ms plant step, advanced a step at a time (the GUI) or to the end
+// (RunClosedLoop). `profile` times every phase. The track must outlive the run. The human modes
+// need `human`; the others ignore it. Throws std::invalid_argument for a human mode without it.
+class ClosedLoopRun {
+ public:
+  ClosedLoopRun(const physics::Track& track, const physics::VehicleParams& vehicle,
+                const RunSettings& settings, bool profile = false, FrameHook frames = {},
+                HumanSteer human = {});
+  ~ClosedLoopRun();
+  ClosedLoopRun(const ClosedLoopRun&) = delete;
+  ClosedLoopRun& operator=(const ClosedLoopRun&) = delete;
+
+  // One plant step with whatever blocks fall due in it; false once the run is over (the track
+  // driven or max_time_s reached), after which Step does nothing.
+  bool Step();
+  bool done() const;
+  double time() const;  // simulated time, s
+  // What a frame would show now.
+  FrameSample Sample() const;
+  // Solve times so far (SRPT), ms.
+  const std::vector<double>& solve_ms() const;
+  // The metrics and logs so far; ends the run (call once).
+  RunResult Finish();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-                        const RunSettings& settings, bool profile, const FrameHook& frames = {});
+                        const RunSettings& settings, bool profile, const FrameHook& frames = {},
+                        HumanSteer human = {});
 
 }  // namespace teleopsim::app

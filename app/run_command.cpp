@@ -6,11 +6,10 @@
 #include "app/commands.h"
 #include "app/config_keys.h"
 #include "app/config_options.h"
-#include "app/run_keys.h"
+#include "app/human_input.h"
 #include "app/run_output.h"
-#include "app/vehicle_keys.h"
+#include "app/run_setup.h"
 #include "app/video_output.h"
-#include "control/delay_model.h"
 
 namespace teleopsim::app {
 
@@ -38,6 +37,7 @@ struct RunOptions {
   std::string vehicle_file;
   std::filesystem::path out;
   bool profile = false;
+  std::filesystem::path human_input;
   VideoOptions video;
 };
 
@@ -55,27 +55,25 @@ int Run(const RunOptions& o) {
     flags.push_back("vehicle.file=" + o.vehicle_file);
   // everything is checked before any work starts
   const Config config = o.config.Resolve(BuildSchema(), flags);
-  const RunSettings settings = RunSettingsFrom(config);
-  if (!settings.mode.available) {
+  const RunSetup setup = PrepareRun(config);
+  const RunSettings& settings = setup.settings;
+  const physics::VehicleParams& vehicle = setup.vehicle;
+  const physics::Track& track = setup.track;
+  HumanSteer human;
+  if (settings.mode.human && o.human_input.empty()) {
     throw std::runtime_error("mode '" + std::string(settings.mode.name) +
-                             "' is not available in this version (the SRPT modes need the NMPC); "
-                             "available: " +
-                             AvailableModeNames());
+                             "' is driven by a person: use teleopsim-gui, or --human-input FILE "
+                             "to replay the human_input.csv of such a run");
   }
-  const physics::VehicleParams vehicle = VehicleParamsFrom(config);
-  const physics::Track track =
-      physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
+  if (!o.human_input.empty()) {
+    if (!settings.mode.human) {
+      throw std::runtime_error("--human-input: mode '" + std::string(settings.mode.name) +
+                               "' has no person in the loop (human-srpt, human-direct)");
+    }
+    human = RecordedHumanInput::Read(o.human_input).AsSteer();
+  }
   if (o.video.any())
     ValidateVideoOptions(o.video, o.out, settings.max_time_s);
-  // a delay model the keys' ranges allow but the model cannot sample fails here, not mid-run
-  for (const auto& [link, delays] : {std::pair{"delay.downlink", &settings.downlink},
-                                     std::pair{"delay.uplink", &settings.uplink}}) {
-    try {
-      control::DelayModel(*delays, 0);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(std::string("keys '") + link + ".*': " + e.what());
-    }
-  }
   RequireWritableDirectory(o.out);
 
   std::optional<FrameWriter> frames;
@@ -84,7 +82,7 @@ int Run(const RunOptions& o) {
   const FrameHook hook = frames ? frames->Hook() : FrameHook{};
   RunResult result;
   try {
-    result = RunClosedLoop(track, vehicle, settings, o.profile, hook);
+    result = RunClosedLoop(track, vehicle, settings, o.profile, hook, human);
   } catch (const Interrupted& stop) {
     return frames->Abandon(stop);  // no run directory: only a finished run writes one
   }
@@ -124,6 +122,9 @@ CommandRunner AddRunCommand(CLI::App& app) {
   cmd->add_option("--track", options->track_file, "track file (same as --set track.file=FILE)");
   cmd->add_option("--vehicle", options->vehicle_file, "vehicle file (--set vehicle.file=FILE)");
   cmd->add_option("--out", options->out, "run directory")->required();
+  cmd->add_option("--human-input", options->human_input,
+                  "human modes: replay a recorded human_input.csv")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--profile", options->profile, "time every phase of the loop (timing.json)");
   AddVideoOptions(*cmd, &options->video);
   return [cmd, options] { return *cmd ? Run(*options) : -1; };

@@ -106,6 +106,8 @@ void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output
   WriteFileAtomic(dir / "regions.csv", output.regions_csv);
   if (!result.nmpc_csv.empty())
     WriteFileAtomic(dir / "nmpc.csv", result.nmpc_csv);
+  if (!result.human_input_csv.empty())
+    WriteFileAtomic(dir / "human_input.csv", result.human_input_csv);
   WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
   WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
 }

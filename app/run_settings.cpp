@@ -4,14 +4,17 @@ namespace teleopsim::app {
 
 const std::vector<ModeInfo>& Modes() {
   static const std::vector<ModeInfo> modes = {
-      {Mode::kNoDelayLookahead, "nodelay-lookahead", DriverKind::kLookahead, false, false, true},
-      {Mode::kDelayLookahead, "delay-lookahead", DriverKind::kLookahead, true, false, true},
-      {Mode::kSmithLookahead, "smith-lookahead", DriverKind::kLookahead, true, true, true},
-      {Mode::kNoDelayStanley, "nodelay-stanley", DriverKind::kStanley, false, false, true},
-      {Mode::kDelayStanley, "delay-stanley", DriverKind::kStanley, true, false, true},
-      {Mode::kSmithStanley, "smith-stanley", DriverKind::kStanley, true, true, true},
-      {Mode::kNoDelaySrpt, "nodelay-srpt", DriverKind::kReferencePose, false, false, true},
-      {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, true},
+      {Mode::kNoDelayLookahead, "nodelay-lookahead", DriverKind::kLookahead, false, false, true,
+       false},
+      {Mode::kDelayLookahead, "delay-lookahead", DriverKind::kLookahead, true, false, true, false},
+      {Mode::kSmithLookahead, "smith-lookahead", DriverKind::kLookahead, true, true, true, false},
+      {Mode::kNoDelayStanley, "nodelay-stanley", DriverKind::kStanley, false, false, true, false},
+      {Mode::kDelayStanley, "delay-stanley", DriverKind::kStanley, true, false, true, false},
+      {Mode::kSmithStanley, "smith-stanley", DriverKind::kStanley, true, true, true, false},
+      {Mode::kNoDelaySrpt, "nodelay-srpt", DriverKind::kReferencePose, false, false, true, false},
+      {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, true, false},
+      {Mode::kHumanSrpt, "human-srpt", DriverKind::kReferencePose, true, false, true, true},
+      {Mode::kHumanDirect, "human-direct", DriverKind::kHumanSteering, true, false, true, true},
   };
   return modes;
 }

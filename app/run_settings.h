@@ -24,9 +24,11 @@ enum class Mode {
   kSmithStanley,
   kNoDelaySrpt,
   kDelaySrpt,
+  kHumanSrpt,    // a person places the reference pose (paper eq. 6), GUI or recorded input
+  kHumanDirect,  // a person steers directly, GUI or recorded input
 };
 
-enum class DriverKind { kLookahead, kStanley, kReferencePose };
+enum class DriverKind { kLookahead, kStanley, kReferencePose, kHumanSteering };
 
 struct ModeInfo {
   Mode mode;
@@ -35,6 +37,7 @@ struct ModeInfo {
   bool delayed;    // the network delays apply (otherwise tau1 = tau2 = 0)
   bool smith;      // the operator sees the Smith-predicted pose
   bool available;  // implemented in this version
+  bool human;      // driven by a person (teleopsim-gui) or a recorded human input
 };
 
 const std::vector<ModeInfo>& Modes();

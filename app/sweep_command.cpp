@@ -52,7 +52,7 @@ std::vector<ModeInfo> ParseModes(const std::string& list) {
   std::vector<ModeInfo> modes;
   if (list == "all") {
     for (const ModeInfo& m : Modes()) {
-      if (m.available)
+      if (m.available && !m.human)
         modes.push_back(m);
     }
     return modes;
@@ -68,6 +68,8 @@ std::vector<ModeInfo> ParseModes(const std::string& list) {
     if (!mode->available) {
       throw std::runtime_error("--modes: mode '" + name + "' is not available in this version");
     }
+    if (mode->human)
+      throw std::runtime_error("--modes: mode '" + name + "' needs a person (teleopsim-gui)");
     modes.push_back(*mode);
   }
   if (modes.empty())

@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "app/config_keys.h"
+#include "app/csv_cursor.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app {
@@ -24,92 +25,6 @@ constexpr double kKmh = 1.0 / 3.6;
 // rows further apart than twice the speed's worth plus this are a reset: never blend across one
 constexpr double kJumpSlack_m = 1.0;
 constexpr double kTimeSlack_s = 1e-9;  // a solve logged at t (3 decimals) counts at t
-
-struct Field {
-  std::string_view text;
-  int column = 1;  // 1-based character column where the field starts
-};
-
-// One CSV file being read: splits lines into fields and reports errors at their position.
-class CsvCursor {
- public:
-  CsvCursor(const std::string& text, const std::string& file) : text_(text), file_(file) {}
-
-  // The next line's fields; false at the end of the text.
-  bool Next(std::vector<Field>* fields) {
-    if (pos_ >= text_.size())
-      return false;
-    std::size_t end = text_.find('\n', pos_);
-    if (end == std::string_view::npos)
-      end = text_.size();
-    std::string_view line = text_.substr(pos_, end - pos_);
-    if (!line.empty() && line.back() == '\r')
-      line.remove_suffix(1);
-    pos_ = end + 1;
-    ++line_;
-    fields->clear();
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
-      fields->push_back({line.substr(start, stop - start), static_cast<int>(start) + 1});
-      if (comma == std::string_view::npos)
-        break;
-      start = comma + 1;
-    }
-    return true;
-  }
-
-  [[noreturn]] void Fail(int column, const std::string& what) const {
-    throw std::runtime_error(file_ + ":" + std::to_string(line_) + ":" + std::to_string(column) +
-                             ": " + what);
-  }
-
-  double Number(const Field& f, std::string_view name) const {
-    double value = 0.0;
-    const char* end = f.text.data() + f.text.size();
-    const auto [ptr, ec] = std::from_chars(f.text.data(), end, value);
-    if (f.text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-      Fail(f.column,
-           "column '" + std::string(name) + "': '" + std::string(f.text) + "' is not a number");
-    }
-    return value;
-  }
-
-  // the index of every name in the header line
-  std::vector<std::size_t> Header(const std::vector<std::string_view>& names,
-                                  std::size_t* field_count) {
-    std::vector<Field> fields;
-    if (!Next(&fields))
-      Fail(1, "the file is empty (no header line)");
-    std::map<std::string_view, std::size_t> index;
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      index.emplace(fields[i].text, i);
-    }
-    std::vector<std::size_t> out;
-    for (const std::string_view name : names) {
-      const auto it = index.find(name);
-      if (it == index.end())
-        Fail(1, "the header has no column '" + std::string(name) + "'");
-      out.push_back(it->second);
-    }
-    *field_count = fields.size();
-    return out;
-  }
-
-  void ExpectFields(const std::vector<Field>& fields, std::size_t count) const {
-    if (fields.size() != count) {
-      Fail(1, "expected " + std::to_string(count) + " fields like the header, got " +
-                  std::to_string(fields.size()));
-    }
-  }
-
- private:
-  std::string_view text_;
-  std::string file_;
-  std::size_t pos_ = 0;
-  int line_ = 0;
-};
 
 enum Column {
   kT,
@@ -151,24 +66,15 @@ const std::vector<std::string_view> kColumns = {"t",
                                                 "wind_mps"};
 
 // a pose from three columns that are all empty (the mode has none) or all numbers
-std::optional<control::Pose2> OptionalPose(const CsvCursor& csv, const std::vector<Field>& row,
+std::optional<control::Pose2> OptionalPose(const CsvCursor& csv, const std::vector<CsvField>& row,
                                            const std::vector<std::size_t>& at, int first) {
-  const Field* f[3] = {&row[at[first]], &row[at[first + 1]], &row[at[first + 2]]};
+  const CsvField* f[3] = {&row[at[first]], &row[at[first + 1]], &row[at[first + 2]]};
   const int empty =
       (f[0]->text.empty() ? 1 : 0) + (f[1]->text.empty() ? 1 : 0) + (f[2]->text.empty() ? 1 : 0);
   if (empty == 3)
     return std::nullopt;
   return control::Pose2{csv.Number(*f[0], kColumns[first]), csv.Number(*f[1], kColumns[first + 1]),
                         csv.Number(*f[2], kColumns[first + 2])};
-}
-
-std::string ReadText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw std::runtime_error("cannot read " + file.string());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 bool Jumped(const TimeseriesRow& a, const TimeseriesRow& b) {
@@ -188,7 +94,7 @@ std::vector<TimeseriesRow> ParseTimeseries(const std::string& text, const std::s
   std::size_t count = 0;
   const std::vector<std::size_t> at = csv.Header(kColumns, &count);
   std::vector<TimeseriesRow> rows;
-  std::vector<Field> f;
+  std::vector<CsvField> f;
   while (csv.Next(&f)) {
     if (f.size() == 1 && f[0].text.empty())
       continue;  // a blank line
@@ -222,7 +128,7 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
   std::size_t count = 0;
   const std::vector<std::size_t> at = csv.Header({"t", "path"}, &count);
   std::vector<NmpcSolve> solves;
-  std::vector<Field> f;
+  std::vector<CsvField> f;
   while (csv.Next(&f)) {
     if (f.size() == 1 && f[0].text.empty())
       continue;
@@ -232,7 +138,7 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
     if (!solves.empty() && solve.t < solves.back().t)
       csv.Fail(f[at[0]].column, "time " + std::string(f[at[0]].text) + " goes back");
     // "x:y;x:y;...", each pair checked where it stands
-    const Field& path = f[at[1]];
+    const CsvField& path = f[at[1]];
     std::size_t start = 0;
     while (start < path.text.size()) {
       std::size_t stop = path.text.find(';', start);
@@ -243,8 +149,8 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
       const int column = path.column + static_cast<int>(start);
       if (colon == std::string_view::npos)
         csv.Fail(column, "column 'path': '" + std::string(pair) + "' is not x:y");
-      const Field x{pair.substr(0, colon), column};
-      const Field y{pair.substr(colon + 1), column + static_cast<int>(colon) + 1};
+      const CsvField x{pair.substr(0, colon), column};
+      const CsvField y{pair.substr(colon + 1), column + static_cast<int>(colon) + 1};
       solve.path.push_back({csv.Number(x, "path"), csv.Number(y, "path"), 0.0});
       start = stop + 1;
     }

@@ -4,6 +4,7 @@ add_library(teleopsim_control STATIC
   disturbance_estimator.cpp
   drivers.cpp
   gains_table.cpp
+  human_operator.cpp
   kinematic_model.cpp
   nmpc.cpp
   nmpc_problem.cpp

@@ -1,6 +1,7 @@
 teleopsim_add_test(app_test
   closed_loop_test.cpp
   config_test.cpp
+  human_mode_test.cpp
   maneuver_command_test.cpp
   maneuver_test.cpp
   run_command_test.cpp

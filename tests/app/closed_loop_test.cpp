@@ -48,7 +48,7 @@ struct Fixture {
 TEST(ClosedLoop, EveryAvailableModeFinishesTheTrack) {
   const Fixture f;
   for (const ModeInfo& m : Modes()) {
-    if (!m.available)
+    if (!m.available || m.human)
       continue;
     const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(m.name, 20.0, 1), false);
     EXPECT_TRUE(r.finished) << m.name;
