@@ -15,10 +15,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-if(TELEOPSIM_BUILD_GUI)
-  message(FATAL_ERROR "TELEOPSIM_BUILD_GUI: the GUI is not in this version yet; configure without it")
-endif()
-
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -43,6 +44,19 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
     throw std::runtime_error("cannot rename '" + tmp.string() + "' to '" + path.string() +
                              "': " + reason);
   }
+}
+
+void RequireWritableDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  const std::filesystem::path probe = dir / ".teleopsim_write_test";
+  FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
+  if (f == nullptr) {
+    throw std::runtime_error("output directory '" + dir.string() + "' is not writable" +
+                             (ec ? ": " + ec.message() : ""));
+  }
+  std::fclose(f);
+  std::filesystem::remove(probe, ec);
 }
 
 }  // namespace teleopsim::app

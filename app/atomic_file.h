@@ -10,4 +10,7 @@ namespace teleopsim::app {
 // directories. Throws std::runtime_error naming the path on failure.
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content);
 
+// Creates `dir` and checks a file can be written there; throws with a clear message otherwise.
+void RequireWritableDirectory(const std::filesystem::path& dir);
+
 }  // namespace teleopsim::app

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "app/atomic_file.h"
+
 namespace teleopsim::app {
 
 // Each command registers its subcommand and returns the function that runs it once parsed.
@@ -13,8 +15,5 @@ CommandRunner AddSweepCommand(CLI::App& app);
 CommandRunner AddTuneCommand(CLI::App& app);
 CommandRunner AddReportCommand(CLI::App& app);
 CommandRunner AddRenderCommand(CLI::App& app);
-
-// creates `dir` and checks a file can be written there; throws with a clear message otherwise
-void RequireWritableDirectory(const std::filesystem::path& dir);
 
 }  // namespace teleopsim::app

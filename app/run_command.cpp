@@ -13,19 +13,6 @@
 
 namespace teleopsim::app {
 
-void RequireWritableDirectory(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path probe = dir / ".teleopsim_write_test";
-  FILE* f = ec ? nullptr : std::fopen(probe.c_str(), "w");
-  if (f == nullptr) {
-    throw std::runtime_error("output directory '" + dir.string() + "' is not writable" +
-                             (ec ? ": " + ec.message() : ""));
-  }
-  std::fclose(f);
-  std::filesystem::remove(probe, ec);
-}
-
 namespace {
 
 struct RunOptions {

@@ -126,7 +126,7 @@ std::vector<TimeseriesRow> ParseTimeseries(const std::string& text, const std::s
 std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& file) {
   CsvCursor csv(text, file);
   std::size_t count = 0;
-  const std::vector<std::size_t> at = csv.Header({"t", "path"}, &count);
+  const std::vector<std::size_t> at = csv.Header({"t", "solve_ms", "path"}, &count);
   std::vector<NmpcSolve> solves;
   std::vector<CsvField> f;
   while (csv.Next(&f)) {
@@ -137,8 +137,9 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
     solve.t = csv.Number(f[at[0]], "t");
     if (!solves.empty() && solve.t < solves.back().t)
       csv.Fail(f[at[0]].column, "time " + std::string(f[at[0]].text) + " goes back");
+    solve.solve_ms = csv.Number(f[at[1]], "solve_ms");
     // "x:y;x:y;...", each pair checked where it stands
-    const CsvField& path = f[at[1]];
+    const CsvField& path = f[at[2]];
     std::size_t start = 0;
     while (start < path.text.size()) {
       std::size_t stop = path.text.find(';', start);
@@ -192,6 +193,17 @@ RecordedRun RecordedRun::Read(const fs::path& dir) {
   return run;
 }
 
+const NmpcSolve* RecordedRun::SolveAt(double t) const {
+  const auto solve = std::upper_bound(solves_.begin(), solves_.end(), t + kTimeSlack_s,
+                                      [](double time, const NmpcSolve& s) { return time < s.t; });
+  return solve == solves_.begin() ? nullptr : &*(solve - 1);
+}
+
+std::optional<double> RecordedRun::SolveMsAt(double t) const {
+  const NmpcSolve* solve = SolveAt(t);
+  return solve != nullptr ? std::optional(solve->solve_ms) : std::nullopt;
+}
+
 FrameSample RecordedRun::SampleAt(double t) const {
   const auto next =
       std::upper_bound(rows_.begin(), rows_.end(), t,
@@ -213,10 +225,8 @@ FrameSample RecordedRun::SampleAt(double t) const {
     f.cte = Lerp(a.cte, b.cte, alpha);
     f.wind_across = Lerp(a.wind_across, b.wind_across, alpha);
   }
-  const auto solve = std::upper_bound(solves_.begin(), solves_.end(), t + kTimeSlack_s,
-                                      [](double time, const NmpcSolve& s) { return time < s.t; });
-  if (solve != solves_.begin())
-    f.nmpc_path = (solve - 1)->path;
+  if (const NmpcSolve* solve = SolveAt(t))
+    f.nmpc_path = solve->path;
   return f;
 }
 

@@ -19,6 +19,7 @@ using TimeseriesRow = FrameSample;
 // One row of nmpc.csv: when the solve ran and the path it predicted.
 struct NmpcSolve {
   double t = 0.0;
+  double solve_ms = 0.0;             // wall time of the solve, ms
   std::vector<control::Pose2> path;  // yaw 0: the file keeps positions only
 };
 
@@ -39,6 +40,8 @@ class RecordedRun {
   // around t (the earlier row across a reset); the rest as the row at or before t showed it;
   // the path of the latest NMPC solve at or before t.
   FrameSample SampleAt(double t) const;
+  // The solve time of the latest NMPC solve at or before t, ms; nullopt for a mode without one.
+  std::optional<double> SolveMsAt(double t) const;
 
   const std::string& mode() const { return mode_; }
   const std::string& track_name() const { return track_name_; }
@@ -48,6 +51,8 @@ class RecordedRun {
   const physics::VehicleParams& vehicle() const { return vehicle_; }
 
  private:
+  const NmpcSolve* SolveAt(double t) const;  // latest at or before t, or null
+
   RecordedRun(physics::Track track, physics::VehicleParams vehicle)
       : track_(std::move(track)), vehicle_(std::move(vehicle)) {}
 

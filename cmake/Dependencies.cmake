@@ -47,3 +47,14 @@ endif()
 if(TELEOPSIM_BUILD_BENCHMARKS)
   teleopsim_require_cmake(benchmark libbenchmark-dev)
 endif()
+
+# The GUI (TELEOPSIM_BUILD_GUI): GLFW for the window and input, libGL for the context's GL.
+if(TELEOPSIM_BUILD_GUI)
+  teleopsim_require_pkg(GLFW glfw3 libglfw3-dev)
+  set(OpenGL_GL_PREFERENCE GLVND)
+  find_package(OpenGL QUIET)
+  if(NOT TARGET OpenGL::GL)
+    message(FATAL_ERROR "teleopsim-gui needs libGL (OpenGL::GL not found): apt-get install libgl-dev "
+                        "(or run tools/setup)")
+  endif()
+endif()

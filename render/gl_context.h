@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "render/image.h"
+
 namespace teleopsim::render {
 
 // The seam between the renderer and whoever owns the OpenGL context: OSMesa for headless
@@ -27,5 +29,9 @@ struct GlInfo {
   std::string version;
 };
 GlInfo CurrentGlInfo();
+
+// The bottom-left width x height px of the current context's default framebuffer (its back
+// buffer when double-buffered), row 0 at the top; reuses `out`'s storage when the size matches.
+void ReadDefaultFramebuffer(int width, int height, Image* out);
 
 }  // namespace teleopsim::render

@@ -8,5 +8,6 @@ teleopsim_add_test(app_test
   track_command_test.cpp
   vehicle_keys_test.cpp
   video_test.cpp
-  LIBS teleopsim_app)
+  LIBS teleopsim_cli)
 add_dependencies(app_test teleopsim)
+add_subdirectory(gui)

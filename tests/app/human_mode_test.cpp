@@ -10,7 +10,7 @@
 #include "app/human_input.h"
 #include "app/run_keys.h"
 #include "app/vehicle_keys.h"
-#include "run_cli.h"
+#include "tests/app/run_cli.h"
 
 namespace teleopsim::app {
 namespace {

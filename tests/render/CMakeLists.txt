@@ -6,7 +6,7 @@ teleopsim_add_test(render_test
   render_test.cpp
   test_scene.cpp
   video_sink_test.cpp
-  LIBS teleopsim_render)
+  LIBS teleopsim_render_osmesa)
 # goldens live in the source tree; failure images and scratch files go to the build folder
 target_compile_definitions(render_test PRIVATE
   TELEOPSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -5,5 +5,5 @@ add_executable(teleopsim-bench
   render_bench.cpp
   track_bench.cpp
   vehicle_bench.cpp)
-target_link_libraries(teleopsim-bench PRIVATE teleopsim_app
+target_link_libraries(teleopsim-bench PRIVATE teleopsim_cli
                       benchmark::benchmark benchmark::benchmark_main)

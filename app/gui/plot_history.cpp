@@ -1,0 +1,44 @@
+#include "app/gui/plot_history.h"
+
+#include <numbers>
+
+namespace teleopsim::app::gui {
+
+namespace {
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kKmh = 3.6;
+}  // namespace
+
+void PlotHistory::Add(const FrameSample& sample, std::optional<double> solve_ms) {
+  constexpr double kStep_s = 1.0 / kRate_hz;
+  if (!points_.empty() && sample.t < points_.back().t)
+    points_.clear();
+  if (!points_.empty() && sample.t < points_.back().t + kStep_s - 1e-9)
+    return;
+  Point p;
+  p.t = sample.t;
+  p.cte_m = static_cast<float>(sample.cte);
+  p.speed_kmh = static_cast<float>(sample.speed * kKmh);
+  p.v_ref_kmh = static_cast<float>(sample.v_ref * kKmh);
+  p.steer_deg = static_cast<float>(sample.steer_wheel * kDeg);
+  if (!points_.empty()) {
+    const Point& last = points_.back();
+    p.steer_rate_dps = static_cast<float>((p.steer_deg - last.steer_deg) / (p.t - last.t));
+  }
+  p.tau1_ms = static_cast<float>(sample.tau1 * 1000.0);
+  p.tau2_ms = static_cast<float>(sample.tau2 * 1000.0);
+  p.solve_ms = static_cast<float>(solve_ms.value_or(0.0));
+  points_.push_back(p);
+  while (points_.front().t < p.t - kSpan_s)
+    points_.pop_front();
+}
+
+std::vector<float> PlotHistory::Channel(float Point::*member) const {
+  std::vector<float> out;
+  out.reserve(points_.size());
+  for (const Point& p : points_)
+    out.push_back(p.*member);
+  return out;
+}
+
+}  // namespace teleopsim::app::gui
