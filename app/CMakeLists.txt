@@ -14,6 +14,7 @@ add_library(teleopsim_app STATIC
   maneuver_keys.cpp
   process_pool.cpp
   progress.cpp
+  run_comparison.cpp
   run_keys.cpp
   run_output.cpp
   run_settings.cpp
@@ -29,6 +30,7 @@ target_link_libraries(teleopsim_app
 # The commands of the teleopsim binary; the video and re-render ones draw headless through OSMesa.
 add_library(teleopsim_cli STATIC
   cli.cpp
+  compare_command.cpp
   render_command.cpp
   report_command.cpp
   run_command.cpp

@@ -98,9 +98,9 @@ int RunCli(int argc, char** argv) {
   maneuver->add_option("--vehicle", vehicle_file, "vehicle file (same as --set vehicle.file=FILE)");
   maneuver->add_option("--out", maneuver_out, "output directory")->required();
 
-  const std::vector<CommandRunner> runners = {AddRunCommand(app), AddSweepCommand(app),
-                                              AddTuneCommand(app), AddReportCommand(app),
-                                              AddRenderCommand(app)};
+  const std::vector<CommandRunner> runners = {AddRunCommand(app),    AddSweepCommand(app),
+                                              AddTuneCommand(app),   AddReportCommand(app),
+                                              AddRenderCommand(app), AddCompareCommand(app)};
 
   ConfigOptions config_options;
   bool list = false;

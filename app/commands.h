@@ -15,5 +15,6 @@ CommandRunner AddSweepCommand(CLI::App& app);
 CommandRunner AddTuneCommand(CLI::App& app);
 CommandRunner AddReportCommand(CLI::App& app);
 CommandRunner AddRenderCommand(CLI::App& app);
+CommandRunner AddCompareCommand(CLI::App& app);
 
 }  // namespace teleopsim::app

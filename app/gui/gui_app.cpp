@@ -139,6 +139,7 @@ std::optional<std::filesystem::path> GuiApp::SaveLive() {
     return std::nullopt;
   }
   last_saved_ = dir;
+  AddToComparison(dir);
   return dir;
 }
 
@@ -152,9 +153,25 @@ bool GuiApp::Open(const std::filesystem::path& dir) {
   live_.reset();
   SetTrack(replay_->run().track());
   open_dir_ = dir.string();
+  AddToComparison(dir);
   paused_ = true;
   Say("opened " + dir.string(), false);
   return true;
+}
+
+void GuiApp::AddToComparison(const std::filesystem::path& dir) {
+  const auto same = [&](const RunSummary& r) { return std::filesystem::equivalent(r.dir, dir); };
+  if (std::any_of(compared_.begin(), compared_.end(), same))
+    return;
+  try {
+    RunSummary run = ReadRunSummary(dir);
+    // only runs on the current track compare region by region
+    if (!compared_.empty() && compared_.front().track != run.track)
+      compared_.clear();
+    compared_.push_back(std::move(run));
+  } catch (const std::exception& e) {
+    Say(e.what(), true);
+  }
 }
 
 void GuiApp::Update(double wall_s, const HumanControls& controls) {

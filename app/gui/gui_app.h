@@ -9,6 +9,7 @@
 #include "app/gui/human_stick.h"
 #include "app/gui/live_session.h"
 #include "app/gui/replay_session.h"
+#include "app/run_comparison.h"
 #include "app/scene_builder.h"
 #include "render/camera.h"
 #include "render/scene.h"
@@ -92,6 +93,8 @@ class GuiApp {
   const std::string& status() const { return status_; }
   bool status_is_error() const { return status_error_; }
   const std::optional<std::filesystem::path>& last_saved() const { return last_saved_; }
+  // The runs saved or opened in this session, for the comparison table.
+  const std::vector<RunSummary>& compared() const { return compared_; }
 
  private:
   void Say(std::string text, bool error);
@@ -103,6 +106,8 @@ class GuiApp {
   void ViewPanel();
   void PlotPanel();
   void ReplayPanel();
+  void ComparePanel();
+  void AddToComparison(const std::filesystem::path& dir);
 
   Options options_;
   RunForm form_;
@@ -121,6 +126,7 @@ class GuiApp {
   bool status_error_ = false;
   std::optional<std::filesystem::path> last_saved_;
   std::string open_dir_;  // the replay panel's text field
+  std::vector<RunSummary> compared_;
 };
 
 }  // namespace teleopsim::app::gui

@@ -90,6 +90,7 @@ void GuiApp::BuildUi(float view_width, float display_width, float display_height
   ViewPanel();
   PlotPanel();
   ReplayPanel();
+  ComparePanel();
   ImGui::End();
 }
 
@@ -207,6 +208,40 @@ void GuiApp::ReplayPanel() {
     replay_->Seek(t);
   ImGui::Text("%s, %s, %s", replay_->run().mode().c_str(), replay_->run().track_name().c_str(),
               replay_->run().vehicle_name().c_str());
+}
+
+void GuiApp::ComparePanel() {
+  if (compared_.empty() || !ImGui::CollapsingHeader("Compare runs"))
+    return;
+  const int columns = static_cast<int>(compared_.size()) + 1;
+  constexpr ImGuiTableFlags kFlags =
+      ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("##compare", columns, kFlags))
+    return;
+  ImGui::TableSetupColumn("RMS cte m / time s");
+  for (const RunSummary& r : compared_) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%s %g s%llu", r.mode.c_str(), r.speed_kmh,
+                  static_cast<unsigned long long>(r.seed));
+    ImGui::TableSetupColumn(label);
+  }
+  ImGui::TableHeadersRow();
+  const std::size_t regions = compared_.front().regions.size();
+  for (std::size_t i = 0; i <= regions; ++i) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(i < regions ? compared_.front().regions[i].region.c_str() : "lap");
+    for (const RunSummary& r : compared_) {
+      ImGui::TableNextColumn();
+      const RegionMetrics* m =
+          i < regions ? (i < r.regions.size() ? &r.regions[i] : nullptr) : &r.lap;
+      if (m != nullptr)
+        ImGui::Text("%.3f %.1f%s", m->rms_cte_m, m->time_s, m->reset ? " R" : "");
+    }
+  }
+  ImGui::EndTable();
+  if (ImGui::Button("Clear"))
+    compared_.clear();
 }
 
 }  // namespace teleopsim::app::gui

@@ -1,5 +1,6 @@
 teleopsim_add_test(app_test
   closed_loop_test.cpp
+  compare_command_test.cpp
   config_test.cpp
   human_mode_test.cpp
   maneuver_command_test.cpp

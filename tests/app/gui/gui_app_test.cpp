@@ -146,6 +146,8 @@ TEST_F(GuiAppTest, ASavedRunReplaysAndScrubs) {
     Frame(&app);
   ASSERT_TRUE(app.last_saved()) << app.status();
   ASSERT_TRUE(app.Open(*app.last_saved())) << app.status();
+  ASSERT_EQ(app.compared().size(), 1u);  // saved and opened: one run to compare
+  EXPECT_EQ(app.compared().front().mode, "delay-srpt");
   ReplaySession* replay = app.replay();
   ASSERT_NE(replay, nullptr);
   replay->Seek(6.25);
