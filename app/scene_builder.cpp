@@ -23,14 +23,8 @@ render::Point2 Beside(const physics::Track& track, double s, double lateral_m) {
   return ToPoint(c.p_W + lateral_m * left);
 }
 
-// the renderer's reference point is the middle of the wheelbase, ahead of the CG by (lF - lR) / 2
-render::Pose2 MidWheelbase(const control::Pose2& cg, const physics::VehicleParams& vehicle) {
-  const double ahead = (vehicle.cg_to_front_m - vehicle.cg_to_rear_m) / 2.0;
-  return {cg.x + ahead * std::cos(cg.yaw), cg.y + ahead * std::sin(cg.yaw), cg.yaw};
-}
-
-std::optional<render::Pose2> MidWheelbase(const std::optional<control::Pose2>& cg,
-                                          const physics::VehicleParams& vehicle) {
+std::optional<render::Pose2> MidWheelbaseIf(const std::optional<control::Pose2>& cg,
+                                            const physics::VehicleParams& vehicle) {
   if (!cg)
     return std::nullopt;
   return MidWheelbase(*cg, vehicle);
@@ -67,6 +61,12 @@ render::CarDimensions Dimensions(const physics::VehicleParams& vehicle) {
 
 }  // namespace
 
+// ahead of the CG by (lF - lR) / 2
+render::Pose2 MidWheelbase(const control::Pose2& cg, const physics::VehicleParams& vehicle) {
+  const double ahead = (vehicle.cg_to_front_m - vehicle.cg_to_rear_m) / 2.0;
+  return {cg.x + ahead * std::cos(cg.yaw), cg.y + ahead * std::sin(cg.yaw), cg.yaw};
+}
+
 render::TrackScene BuildTrackScene(const physics::Track& track) {
   const double half = track.def().width_m / 2.0;
   render::TrackScene scene;
@@ -98,9 +98,9 @@ render::FrameScene BuildFrameScene(const FrameSample& sample, const physics::Veh
   f.car = MidWheelbase(sample.X_WV, vehicle);
   f.road_wheel_angle_rad = sample.road_wheel;
   f.car_dimensions = Dimensions(vehicle);
-  f.delayed_pose = MidWheelbase(sample.delayed, vehicle);
-  f.predicted_pose = MidWheelbase(sample.predicted, vehicle);
-  f.reference_pose = MidWheelbase(sample.reference, vehicle);
+  f.delayed_pose = MidWheelbaseIf(sample.delayed, vehicle);
+  f.predicted_pose = MidWheelbaseIf(sample.predicted, vehicle);
+  f.reference_pose = MidWheelbaseIf(sample.reference, vehicle);
   for (const control::Pose2& p : sample.nmpc_path) {
     f.nmpc_path.push_back({p.x, p.y});
   }

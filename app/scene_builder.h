@@ -31,6 +31,9 @@ struct TrailState {
   static constexpr double kCteHistory_s = 10.0;
 };
 
+// The renderer's reference point for the car's CG pose: the middle of the wheelbase.
+render::Pose2 MidWheelbase(const control::Pose2& X_WV, const physics::VehicleParams& vehicle);
+
 // Centreline, paved edges at +-width/2, mu per sample, region letters beside each region's
 // middle, cones and gust markers.
 render::TrackScene BuildTrackScene(const physics::Track& track);

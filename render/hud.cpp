@@ -150,6 +150,9 @@ void Legend(const FrameScene& frame) {
   if (!frame.trail.empty()) {
     entries.emplace_back("driven trail", palette::kTrail);
   }
+  if (frame.compared_pose) {
+    entries.emplace_back("compared run", palette::kComparedPose);
+  }
   if (entries.empty()) {
     return;
   }

@@ -32,11 +32,12 @@ inline constexpr Rgba kCarCabin{60, 70, 90, 255};
 inline constexpr Rgba kWheel{20, 20, 20, 255};
 
 // overlays, shown in the legend
-inline constexpr Rgba kDelayedPose{255, 0, 255, 255};    // magenta
-inline constexpr Rgba kPredictedPose{0, 255, 255, 255};  // cyan
-inline constexpr Rgba kReferencePose{255, 230, 0, 255};  // yellow
-inline constexpr Rgba kNmpcPath{0, 230, 60, 255};        // green
-inline constexpr Rgba kTrail{40, 80, 255, 255};          // blue
+inline constexpr Rgba kDelayedPose{255, 0, 255, 255};     // magenta
+inline constexpr Rgba kPredictedPose{0, 255, 255, 255};   // cyan
+inline constexpr Rgba kReferencePose{255, 230, 0, 255};   // yellow
+inline constexpr Rgba kNmpcPath{0, 230, 60, 255};         // green
+inline constexpr Rgba kTrail{40, 80, 255, 255};           // blue
+inline constexpr Rgba kComparedPose{255, 255, 255, 255};  // white
 
 }  // namespace palette
 }  // namespace teleopsim::render

@@ -80,6 +80,7 @@ struct FrameScene {
   std::optional<Pose2> delayed_pose;    // what the operator sees (newest downlink frame)
   std::optional<Pose2> predicted_pose;  // Smith-predicted pose
   std::optional<Pose2> reference_pose;  // SRPT reference pose
+  std::optional<Pose2> compared_pose;   // another run's car at the same simulated time (GUI)
   std::vector<Point2> nmpc_path;        // NMPC predicted path, m
   std::vector<Point2> trail;            // path driven so far (or its recent part), m
   std::vector<WindArrow> wind;

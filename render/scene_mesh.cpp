@@ -113,7 +113,8 @@ void BuildFrameMeshes(const FrameScene& frame, const SceneStyle& style, const Ca
   const std::pair<const std::optional<Pose2>*, Rgba> outlines[] = {
       {&frame.reference_pose, palette::kReferencePose},
       {&frame.predicted_pose, palette::kPredictedPose},
-      {&frame.delayed_pose, palette::kDelayedPose}};
+      {&frame.delayed_pose, palette::kDelayedPose},
+      {&frame.compared_pose, palette::kComparedPose}};
   for (const auto& [pose, color] : outlines) {
     if (pose->has_value()) {
       out->overlay.PoseOutline(**pose, d.length_m, d.width_m, line, 0.0, color);

@@ -174,6 +174,17 @@ void GuiApp::AddToComparison(const std::filesystem::path& dir) {
   }
 }
 
+bool GuiApp::SetGhost(const std::filesystem::path& dir) {
+  try {
+    ghost_.emplace(RecordedRun::Read(dir));
+  } catch (const std::exception& e) {
+    Say(e.what(), true);
+    return false;
+  }
+  Say("ghost: " + ghost_->mode() + " from " + dir.string(), false);
+  return true;
+}
+
 void GuiApp::Update(double wall_s, const HumanControls& controls) {
   stick_.Update(controls, wall_s);
   if (replay_) {
@@ -198,7 +209,7 @@ std::optional<render::FrameScene> GuiApp::Scene() {
     TrailState trail = *replay_->trail();
     render::FrameScene scene =
         BuildFrameScene(replay_->sample(), run.vehicle(), run.mode(), run.track(), &trail);
-    return ApplyView(std::move(scene), run.mode().rfind("human-", 0) == 0);
+    return ApplyView(std::move(scene), run.mode().rfind("human-", 0) == 0, run.track_name());
   }
   if (!live_)
     return std::nullopt;
@@ -210,10 +221,13 @@ std::optional<render::FrameScene> GuiApp::Scene() {
   render::FrameScene scene =
       BuildFrameScene(sample, live_->setup().vehicle, live_->setup().settings.mode.name,
                       live_->setup().track, trail);
-  return ApplyView(std::move(scene), live_->human());
+  return ApplyView(std::move(scene), live_->human(), live_->setup().track.def().name);
 }
 
-render::FrameScene GuiApp::ApplyView(render::FrameScene scene, bool human) const {
+render::FrameScene GuiApp::ApplyView(render::FrameScene scene, bool human,
+                                     const std::string& track) const {
+  if (view_.compared && ghost_ && ghost_->track_name() == track && scene.t <= ghost_->sim_time_s())
+    scene.compared_pose = MidWheelbase(ghost_->SampleAt(scene.t).X_WV, ghost_->vehicle());
   if (human && view_.operator_view && scene.delayed_pose) {
     // the person sees the newest delayed frame, not the car itself
     scene.car = *scene.delayed_pose;

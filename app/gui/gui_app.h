@@ -45,6 +45,7 @@ struct ViewOptions {
   bool reference = true;
   bool nmpc_path = true;
   bool trail = true;
+  bool compared = true;  // the ghost of the run chosen under "Compare runs"
   // Human modes: the camera and car follow what the person sees (the newest delayed frame),
   // never the car's true pose.
   bool operator_view = true;
@@ -72,6 +73,9 @@ class GuiApp {
   std::optional<std::filesystem::path> SaveLive();  // ends the live run and writes it
   bool Open(const std::filesystem::path& dir);      // replays a run directory
   void SetRate(float rate) { rate_ = rate; }
+  // Shows a finished run's car as a ghost outline at the same simulated time, on the same track.
+  bool SetGhost(const std::filesystem::path& dir);
+  void ClearGhost() { ghost_.reset(); }
 
   // Once per display frame: the person's input and the live run or replay moved on.
   void Update(double wall_s, const HumanControls& controls);
@@ -99,7 +103,8 @@ class GuiApp {
  private:
   void Say(std::string text, bool error);
   // the view options applied to a scene; `human`: a human mode (the operator's view applies)
-  render::FrameScene ApplyView(render::FrameScene scene, bool human) const;
+  render::FrameScene ApplyView(render::FrameScene scene, bool human,
+                               const std::string& track) const;
   void SetTrack(const physics::Track& track);
   void SetupPanel();
   void ControlPanel();
@@ -127,6 +132,7 @@ class GuiApp {
   std::optional<std::filesystem::path> last_saved_;
   std::string open_dir_;  // the replay panel's text field
   std::vector<RunSummary> compared_;
+  std::optional<RecordedRun> ghost_;
 };
 
 }  // namespace teleopsim::app::gui

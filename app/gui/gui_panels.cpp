@@ -171,6 +171,7 @@ void GuiApp::ViewPanel() {
   ImGui::Checkbox("trail", &view_.trail);
   ImGui::SameLine();
   ImGui::Checkbox("operator's view", &view_.operator_view);
+  ImGui::Checkbox("compared run (ghost)", &view_.compared);
 }
 
 void GuiApp::PlotPanel() {
@@ -239,9 +240,21 @@ void GuiApp::ComparePanel() {
         ImGui::Text("%.3f %.1f%s", m->rms_cte_m, m->time_s, m->reset ? " R" : "");
     }
   }
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextUnformatted("ghost");
+  for (std::size_t i = 0; i < compared_.size(); ++i) {
+    ImGui::TableNextColumn();
+    ImGui::PushID(static_cast<int>(i));
+    if (ImGui::SmallButton("show"))
+      SetGhost(compared_[i].dir);
+    ImGui::PopID();
+  }
   ImGui::EndTable();
-  if (ImGui::Button("Clear"))
+  if (ImGui::Button("Clear")) {
     compared_.clear();
+    ClearGhost();
+  }
 }
 
 }  // namespace teleopsim::app::gui

@@ -53,6 +53,26 @@ TEST_F(RenderTest, PoseOutlinesHaveTheirColourAtTheirFrontEdge) {
   }
 }
 
+// A compared run's ghost is an outline of its own colour, listed in the legend.
+TEST_F(RenderTest, ComparedPoseIsAWhiteOutlineWithALegendEntry) {
+  FrameScene frame = StadiumFrame();
+  frame.compared_pose = Pose2{11.8, -1.1, -0.03};
+  const Image image = RenderScene(CameraMode::kTop, WithoutHud(), frame);
+  const Camera camera = CameraOf(CameraMode::kTop, WithoutHud());
+  const Pose2& pose = *frame.compared_pose;
+  const double half = frame.car_dimensions.length_m / 2.0;
+  const auto p =
+      camera.Project({pose.x + half * std::cos(pose.yaw), pose.y + half * std::sin(pose.yaw), 0.0});
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(PixelAt(image, *p), palette::kComparedPose);
+  const Image without = RenderScene(CameraMode::kTop, WithoutHud());
+  EXPECT_NE(PixelAt(without, *p), palette::kComparedPose);
+  // the legend grows by one line: the HUD frames differ only there and at the outline
+  const Image hud = RenderScene(CameraMode::kChase, TestConfig(), frame);
+  const Image hud_without = RenderScene(CameraMode::kChase);
+  EXPECT_NE(hud.rgba, hud_without.rgba);
+}
+
 // The top camera looks straight down on the car: the image centre is the cabin roof.
 TEST_F(RenderTest, TopCameraCentreIsTheCarRoof) {
   const Image image = RenderScene(CameraMode::kTop, WithoutHud());

@@ -172,6 +172,33 @@ TEST_F(GuiAppTest, ASavedRunReplaysAndScrubs) {
   EXPECT_LE(replay->plots().points().back().t, 1.0);
 }
 
+TEST_F(GuiAppTest, AComparedRunRidesAlongAsAGhost) {
+  GuiApp app = MakeApp("delay-stanley");
+  ASSERT_TRUE(app.Start());
+  app.SetRate(0.0F);
+  for (int n = 0; n < 5000 && !app.last_saved(); ++n)
+    Frame(&app);
+  ASSERT_TRUE(app.last_saved());
+  ASSERT_TRUE(app.SetGhost(*app.last_saved())) << app.status();
+  app.form().mode = "human-direct";
+  ASSERT_TRUE(app.Start());
+  app.SetRate(1.0F);
+  app.view().operator_view = false;
+  std::optional<render::FrameScene> scene;
+  for (int n = 0; n < 90; ++n)
+    scene = Frame(&app);
+  ASSERT_TRUE(scene && scene->compared_pose);
+  const RecordedRun ghost = RecordedRun::Read(*app.last_saved());
+  const render::Pose2 expected = MidWheelbase(ghost.SampleAt(scene->t).X_WV, ghost.vehicle());
+  EXPECT_DOUBLE_EQ(scene->compared_pose->x, expected.x);
+  EXPECT_DOUBLE_EQ(scene->compared_pose->y, expected.y);
+  app.view().compared = false;
+  EXPECT_FALSE(Frame(&app)->compared_pose.has_value());
+  app.view().compared = true;
+  app.ClearGhost();
+  EXPECT_FALSE(Frame(&app)->compared_pose.has_value());
+}
+
 TEST_F(GuiAppTest, OutlineTogglesRemoveTheirOverlays) {
   GuiApp app = MakeApp("smith-lookahead");
   ASSERT_TRUE(app.Start());
