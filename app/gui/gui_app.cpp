@@ -118,7 +118,19 @@ bool GuiApp::Start() {
 void GuiApp::StepOnce() {
   paused_ = true;
   if (live_)
-    live_->StepOperatorPeriod();
+    Guarded([&] { live_->StepOperatorPeriod(); });
+}
+
+void GuiApp::Guarded(const std::function<void()>& step) {
+  try {
+    step();
+  } catch (const std::exception& e) {
+    // a run that threw is in no state to go on: say where it stopped and drop it
+    char at[64];
+    std::snprintf(at, sizeof at, "run stopped at t = %.3f s: ", live_->time());
+    Say(at + std::string(e.what()), true);
+    live_.reset();
+  }
 }
 
 std::optional<std::filesystem::path> GuiApp::SaveLive() {
@@ -196,9 +208,9 @@ void GuiApp::Update(double wall_s, const HumanControls& controls) {
     return;
   live_->SetHumanSteer(stick_.value());
   if (!paused_)
-    live_->Advance(wall_s, rate_, kFrameBudget_s);
+    Guarded([&] { live_->Advance(wall_s, rate_, kFrameBudget_s); });
   // a run that has ended is saved at once, so a human drive is never lost
-  if (live_->done())
+  if (live_ && live_->done())
     SaveLive();
 }
 

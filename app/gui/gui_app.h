@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -102,6 +103,8 @@ class GuiApp {
 
  private:
   void Say(std::string text, bool error);
+  // runs one stepping call of the live run; an exception ends the run with its message shown
+  void Guarded(const std::function<void()>& step);
   // the view options applied to a scene; `human`: a human mode (the operator's view applies)
   render::FrameScene ApplyView(render::FrameScene scene, bool human,
                                const std::string& track) const;

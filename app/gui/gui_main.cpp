@@ -30,6 +30,7 @@ struct Args {
   std::string config_file;
   std::vector<std::string> sets;
   std::string open_dir;
+  std::string ghost_dir;
   std::string mode;
   double speed_kmh = 0.0;
   std::string save_root = "gui_runs";
@@ -101,6 +102,8 @@ int Run(const Args& args) {
       app.form().mode = args.mode;
     if (args.speed_kmh > 0.0)
       app.form().speed_kmh = static_cast<float>(args.speed_kmh);
+    if (!args.ghost_dir.empty() && !app.SetGhost(args.ghost_dir))
+      std::fprintf(stderr, "teleopsim-gui: %s\n", app.status().c_str());
     if (!args.open_dir.empty())
       app.Open(args.open_dir);
     else if (args.smoke)
@@ -193,6 +196,8 @@ int main(int argc, char** argv) {
   cli.add_option("--speed", args.speed_kmh, "V_ref to start with, km/h")
       ->check(CLI::Range(0.1, 60.0));
   cli.add_option("--open", args.open_dir, "replay this run directory")
+      ->check(CLI::ExistingDirectory);
+  cli.add_option("--ghost", args.ghost_dir, "show this finished run's car as a ghost")
       ->check(CLI::ExistingDirectory);
   cli.add_option("--save-root", args.save_root, "where finished runs are saved (default gui_runs)");
   cli.add_option("--width", args.width, "window width, px")->check(CLI::Range(640, 8192));

@@ -58,14 +58,14 @@ void Plot(const char* label, const std::vector<float>& a, const std::vector<floa
   const ImVec2 size(ImGui::GetContentRegionAvail().x, kPlotHeight);
   const ImVec2 at = ImGui::GetCursorScreenPos();
   char text[96];
-  std::snprintf(text, sizeof text, "%s %.3g", label, a.back());
+  std::snprintf(text, sizeof text, "%s %.2f", label, a.back());
   ImGui::PlotLines("##a", a.data(), static_cast<int>(a.size()), 0, text, lo, hi, size);
   if (b != nullptr && !b->empty()) {
     const ImVec2 after = ImGui::GetCursorScreenPos();
     ImGui::SetCursorScreenPos(at);
     ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0, 0, 0, 0));
     ImGui::PushStyleColor(ImGuiCol_PlotLines, kSecondLine);
-    std::snprintf(text, sizeof text, "\n%s %.3g", overlay, b->back());
+    std::snprintf(text, sizeof text, "\n%s %.2f", overlay, b->back());
     ImGui::PlotLines("##b", b->data(), static_cast<int>(b->size()), 0, text, lo, hi, size);
     ImGui::PopStyleColor(2);
     ImGui::SetCursorScreenPos(after);
@@ -134,6 +134,7 @@ void GuiApp::ControlPanel() {
   ImGui::SameLine();
   if (ImGui::Button("Stop & save"))
     SaveLive();
+  ImGui::TextDisabled("Space run/pause, N step; replay at max plays at 8x");
   ImGui::TextUnformatted("rate");
   for (const float r : kRates) {
     ImGui::SameLine();
