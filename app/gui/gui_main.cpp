@@ -33,6 +33,7 @@ struct Args {
   std::string ghost_dir;
   std::string mode;
   double speed_kmh = 0.0;
+  double rate = 1.0;
   std::string save_root = "gui_runs";
   int width = 1600;
   int height = 900;
@@ -102,6 +103,7 @@ int Run(const Args& args) {
       app.form().mode = args.mode;
     if (args.speed_kmh > 0.0)
       app.form().speed_kmh = static_cast<float>(args.speed_kmh);
+    app.SetRate(static_cast<float>(args.rate));
     if (!args.ghost_dir.empty() && !app.SetGhost(args.ghost_dir))
       std::fprintf(stderr, "teleopsim-gui: %s\n", app.status().c_str());
     if (!args.open_dir.empty())
@@ -195,6 +197,9 @@ int main(int argc, char** argv) {
   cli.add_option("--mode", args.mode, "mode to start with");
   cli.add_option("--speed", args.speed_kmh, "V_ref to start with, km/h")
       ->check(CLI::Range(0.1, 60.0));
+  cli.add_option("--rate", args.rate,
+                 "simulated over wall time, 0.25..8, or 0: as fast as possible")
+      ->check(CLI::IsMember({0.0, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0}));
   cli.add_option("--open", args.open_dir, "replay this run directory")
       ->check(CLI::ExistingDirectory);
   cli.add_option("--ghost", args.ghost_dir, "show this finished run's car as a ghost")
