@@ -1,6 +1,7 @@
 #include "control/nmpc.h"
 
 #include <IpIpoptApplication.hpp>
+#include <IpUtils.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -298,3 +299,18 @@ const NmpcParams& Nmpc::params() const {
 }
 
 }  // namespace teleopsim::control
+
+// Ipopt 3.11 times every task of every solve with CpuTime and SysTime, each a getrusage system
+// call: ~117 calls, ~0.2 ms of a 1.45 ms warm solve on this VM (its option timing_statistics
+// came with 3.14). Nothing reads those figures (print_level 0, no max_cpu_time: the realtime
+// budget is wall-clock, in NmpcProblem::intermediate_callback), so these definitions, which the
+// dynamic linker binds in place of libipopt's own (the library calls them through its PLT),
+// return 0 instead; WallclockTime stays Ipopt's. tests/control/nmpc_test.cpp checks the binding.
+namespace Ipopt {
+Number CpuTime() {
+  return 0.0;
+}
+Number SysTime() {
+  return 0.0;
+}
+}  // namespace Ipopt

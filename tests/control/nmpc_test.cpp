@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -468,6 +470,25 @@ TEST(Nmpc, RealtimeDeadlineCapsTheSolve) {
   EXPECT_EQ(out.status, NmpcStatus::kCapped);
   EXPECT_EQ(out.iterations, 0);
   EXPECT_EQ(out.fallback, NmpcFallback::kNone);
+}
+
+TEST(Nmpc, IpoptCpuTimingIsBoundToTheStubs) {
+  // control/nmpc.cpp replaces Ipopt::CpuTime and Ipopt::SysTime (getrusage per timed task): the
+  // CPU time of a solve, which libipopt sums from its own calls, is then exactly 0.
+  NmpcParams params;
+  params.max_iterations = 3;
+  const Ipopt::SmartPtr<NmpcProblem> problem = new NmpcProblem(params);
+  problem->SetData({{0.0, 0.0, 0.0}, kSpeed, 0.0}, {{kSpeed, 1.0, 0.0}, kSpeed});
+  problem->Rollout({0.0, 0.0}, &problem->start());
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  ASSERT_TRUE(app->Options()->SetIntegerValue("print_level", 0));
+  ASSERT_TRUE(app->Options()->SetStringValue("sb", "yes"));
+  ASSERT_TRUE(app->Options()->SetIntegerValue("max_iter", params.max_iterations));
+  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  app->OptimizeTNLP(problem);
+  ASSERT_EQ(app->Statistics()->IterationCount(), params.max_iterations);
+  EXPECT_EQ(app->Statistics()->TotalCpuTime(), 0.0);
+  EXPECT_GT(app->Statistics()->TotalWallclockTime(), 0.0);
 }
 
 TEST(NmpcClosedLoop, TracksACircle) {
