@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "control/nmpc_problem.h"
@@ -80,6 +82,9 @@ struct Nmpc::Impl {
                 NmpcOutput* out) const;
   void SafeTracker(const NmpcMeasurement& measurement, const NmpcReference& reference,
                    NmpcOutput* out) const;
+  // The options that differ between warm and cold solves and between a first and a repeated
+  // structure; Ipopt keeps them between solves.
+  void Configure(bool warm);
 
   NmpcParams params;
   NmpcProblem* problem;               // owned by tnlp
@@ -92,6 +97,11 @@ struct Nmpc::Impl {
   int consecutive_failures = 0;
   bool cold_pending = false;  // the next solve restarts cold (after the safe tracker)
   int forced_failures = 0;
+  // Ipopt's spaces, index maps and linear-solver structure from the last solve can be reused
+  // (warm_start_same_structure): that solve got through at least one iteration.
+  bool structure_ready = false;
+  // The per-solve options as last set, so that only a change is set again.
+  std::optional<std::pair<bool, bool>> configured;  // (warm, structure_ready)
   NmpcStats stats;
 };
 
@@ -106,6 +116,14 @@ Nmpc::Impl::Impl(const NmpcParams& p)
   SetOption(o, "sb", "yes");
   SetOption(o, "linear_solver", "mumps");
   SetOption(o, "hessian_approximation", "exact");
+  // Every solve has the same sparsity and the same finite bounds (only their values change), so
+  // after the first one Ipopt keeps its structures (warm_start_same_structure, set per solve):
+  // relax_bounds keeps a variable whose bounds coincide (V_ref 0) a variable, so the structure
+  // never depends on the data. Gradient-based NLP scaling would evaluate the derivatives at
+  // every start and is determined only when the structure is built; it scales only gradients
+  // above 100, here a terminal lateral miss above ~1.7 m (w_lat 30).
+  SetOption(o, "fixed_variable_treatment", "relax_bounds");
+  SetOption(o, "nlp_scaling_method", "none");
   SetOption(o, "tol", p.tol);
   SetOption(o, "acceptable_tol", p.acceptable_tol);
   // Cheaper factorisations of this small banded KKT system (measured 20-35 % per solve).
@@ -144,6 +162,19 @@ void Nmpc::Impl::PrepareStart(bool warm, const NmpcMeasurement& measurement) {
   }
   const NmpcProblem::State& x0 = problem->initial_state();
   std::copy(x0.begin(), x0.end(), start.w.begin());
+}
+
+void Nmpc::Impl::Configure(bool warm) {
+  Ipopt::OptionsList& o = *app->Options();
+  if (!configured || configured->first != warm) {
+    SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
+    SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
+    SetOption(o, "max_iter", warm ? params.max_iterations : params.cold_max_iterations);
+  }
+  if (!configured || configured->second != structure_ready) {
+    SetOption(o, "warm_start_same_structure", structure_ready ? "yes" : "no");
+  }
+  configured = {warm, structure_ready};
 }
 
 void Nmpc::Impl::FromPlan(const NmpcIterate& iterate, int shift, const NmpcMeasurement& measurement,
@@ -216,10 +247,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
   const bool cold_restart = s.cold_pending;
   s.PrepareStart(warm, measurement);
 
-  Ipopt::OptionsList& o = *s.app->Options();
-  SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
-  SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
-  SetOption(o, "max_iter", warm ? s.params.max_iterations : s.params.cold_max_iterations);
+  s.Configure(warm);
   problem.set_deadline(
       s.params.realtime_deadline_ms > 0.0
           ? wall_start +
@@ -241,6 +269,8 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
     out.status = NmpcStatus::kFailed;
   }
   out.iterations = problem.iterations();
+  // After a failure Ipopt sets everything up afresh, as for the first solve.
+  s.structure_ready = out.status != NmpcStatus::kFailed && out.iterations > 0;
 
   NmpcStats& st = s.stats;
   ++st.solves;

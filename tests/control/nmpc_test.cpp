@@ -39,6 +39,8 @@ constexpr double kModelLinearTol = 1e-9;  // m/s, rad
 // Bounds are honoured exactly (Ipopt projects its final iterate into the original bounds); the
 // plant's speed loop follows the request within rounding.
 constexpr double kBoundTol = 1e-9;
+// A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref (nmpc.h).
+constexpr double kStandstillTol = 0.05;  // m/s
 // Tracking: the kinematic plant with the NMPC's own model, references 1 s ahead on the path.
 // The circle is entered in its steady state, so the error is the one-iteration cap's residual
 // (measured 1.6 mm); in the lane change the terminal-pose cost cuts the S slightly (8 mm).
@@ -399,6 +401,24 @@ TEST(Nmpc, SpeedAboveALoweredLimitStaysFeasible) {
   EXPECT_LT(r.outputs[26].accel_cmd, -1.0);  // braking at once
   // The ramp max(V_ref, v_0 - max_decel t / 2) reaches 15 km/h within 1 s.
   EXPECT_LE(r.states.back().speed, low + kBoundTol);
+}
+
+TEST(Nmpc, AZeroLimitKeepsTheProblemStructure) {
+  // V_ref 0 at a standstill makes the speed bounds of every node coincide at 0; those speeds
+  // must stay variables (Ipopt reuses the first solve's structure), so the car sets off when
+  // the limit rises, and stops again when it drops back to 0.
+  const NmpcParams params;
+  Nmpc nmpc(params);
+  const Circle circle;
+  KinematicState start = circle.Start();
+  start.speed = 0.0;
+  const LoopResult go = RunLoop(
+      &nmpc, circle.path, start, [](double t) { return t < 0.5 ? 0.0 : kSpeed; }, 250);
+  EXPECT_GE(go.states.back().speed, 0.9 * kSpeed);
+  const LoopResult stop = RunLoop(
+      &nmpc, circle.path, go.states.back(), [](double) { return 0.0; }, 150);
+  EXPECT_LE(stop.states.back().speed, kStandstillTol);
+  EXPECT_EQ(nmpc.stats().failed, 0);
 }
 
 TEST(Nmpc, ForcedFailuresWalkTheFallbackChain) {
