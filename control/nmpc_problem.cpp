@@ -139,8 +139,7 @@ void NmpcProblem::SetData(const NmpcMeasurement& measurement, const NmpcReferenc
   lateral_velocity_ = measurement.lateral_velocity;
   X_WR_ = reference.X_WR;
   v_ref_ = std::max(0.0, reference.v_ref);  // a negative limit would leave no feasible speed
-  values_valid_ = false;
-  jacobians_valid_ = false;
+  increments_valid_ = false;
 }
 
 NmpcProblem::State NmpcProblem::Step(const State& x, const Input& u) const {
@@ -229,35 +228,27 @@ double NmpcProblem::SteerBound(int k) const {
 
 void NmpcProblem::Invalidate(bool new_x) {
   if (new_x) {
-    values_valid_ = false;
-    jacobians_valid_ = false;
+    increments_valid_ = false;
   }
 }
 
-void NmpcProblem::EvaluateIncrements(const double* w, bool jacobian) {
-  if (jacobian ? jacobians_valid_ : values_valid_) {
+void NmpcProblem::EvaluateIncrements(const double* w) {
+  if (increments_valid_) {
     return;
   }
   const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
   for (int k = 0; k < n_; ++k) {
-    const double* z = w + StateIndex(k) + kYaw;
+    const PoseRate<Ad> ad = AdIncrement(c, w + StateIndex(k) + kYaw);
+    const Ad* outputs[3] = {&ad.x, &ad.y, &ad.yaw};
     Increment& inc = increments_[static_cast<std::size_t>(k)];
-    if (jacobian) {
-      const PoseRate<Ad> ad = AdIncrement(c, z);
-      const Ad* outputs[3] = {&ad.x, &ad.y, &ad.yaw};
-      for (int r = 0; r < 3; ++r) {
-        inc.value[r] = outputs[r]->value();
-        for (int i = 0; i < kFree; ++i) {
-          inc.jacobian[r][i] = outputs[r]->derivatives()[i];
-        }
+    for (int r = 0; r < 3; ++r) {
+      inc.value[r] = outputs[r]->value();
+      for (int i = 0; i < kFree; ++i) {
+        inc.jacobian[r][i] = outputs[r]->derivatives()[i];
       }
-    } else {
-      const PoseRate<double> d = PoseIncrement(c, z[0], z[1], z[2], z[3], z[4]);
-      inc.value = {d.x, d.y, d.yaw};
     }
   }
-  values_valid_ = true;
-  jacobians_valid_ = jacobians_valid_ || jacobian;
+  increments_valid_ = true;
 }
 
 bool NmpcProblem::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
@@ -368,7 +359,7 @@ bool NmpcProblem::eval_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt
   if (fail_evaluations_) {
     return false;
   }
-  EvaluateIncrements(x, false);
+  EvaluateIncrements(x);
   std::copy_n(x, kStates, g);
   for (int k = 0; k < n_; ++k) {
     const int s = StateIndex(k);
@@ -425,7 +416,7 @@ bool NmpcProblem::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, I
   if (fail_evaluations_) {
     return false;
   }
-  EvaluateIncrements(x, true);
+  EvaluateIncrements(x);
   // Same order as the structure above.
   double* v = values;
   std::fill_n(v, kStates, 1.0);
@@ -484,7 +475,7 @@ bool NmpcProblem::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt
   }
   const NmpcParams& p = params_;
   const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
-  EvaluateIncrements(x, true);
+  EvaluateIncrements(x);
   double* v = values;
   for (int k = 0; k < n_; ++k) {
     const double* z = x + StateIndex(k) + kYaw;

@@ -48,8 +48,10 @@ struct NmpcIterate {
 // of its interval (contiguous in w); its 3 x 5 Jacobian comes from fixed-size Eigen forward
 // AutoDiff, the 5 x 5 Hessian of the multiplier-weighted increment from forward differences of
 // that AutoDiff gradient (~1e-8 relative; symmetrised), the cost's derivatives in closed form.
-// Evaluations are cached per point (Ipopt's new_x), so eval_g, eval_jac_g and eval_h at one point
-// share the work.
+// Evaluations are cached per point (Ipopt's new_x): eval_g already computes the increments with
+// their Jacobians, since Ipopt asks for the Jacobian at every point whose constraints it keeps (the
+// start and each accepted trial point), so eval_g, eval_jac_g and eval_h at one point share one
+// AutoDiff pass.
 class NmpcProblem final : public Ipopt::TNLP {
  public:
   static constexpr int kStates = 5;
@@ -148,8 +150,8 @@ class NmpcProblem final : public Ipopt::TNLP {
   };
 
   void Invalidate(bool new_x);
-  // Fills increments_ (values; with Jacobians if `jacobian`) at w unless cached.
-  void EvaluateIncrements(const double* w, bool jacobian);
+  // Fills increments_ (values and Jacobians) at w unless cached.
+  void EvaluateIncrements(const double* w);
   // Terminal position error in the reference's frame: longitudinal, lateral, m.
   std::array<double, 2> PositionError(const double* x_terminal) const;
   // Terminal course (yaw + beta(delta)) minus the reference heading, rad.
@@ -171,8 +173,7 @@ class NmpcProblem final : public Ipopt::TNLP {
   double v_ref_ = 0.0;
 
   std::vector<Increment> increments_;
-  bool values_valid_ = false;
-  bool jacobians_valid_ = false;
+  bool increments_valid_ = false;
 
   NmpcIterate start_;
   NmpcIterate solution_;
