@@ -2,7 +2,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -10,13 +12,120 @@ namespace teleopsim::control {
 namespace {
 
 constexpr double kInfinity = 1e19;  // Ipopt's default nlp_{lower,upper}_bound_inf
-// Forward-difference step of the Hessian, relative to max(1, |z_i|): ~sqrt(machine epsilon)
-// balances truncation (h) against rounding (eps / h), so the error is ~1e-8 relative. Central
-// differences (~1e-10) would double the cost of the Hessian, ~15 % of an iteration.
-constexpr double kHessianStep = 1.5e-8;
+// The increment depends on the interval's initial yaw only through a rotation (every RK4 stage's
+// heading is that yaw plus a yaw-free offset), so its derivatives come from the increment in the
+// frame of that yaw, a function of u = (v, delta, steer_rate, accel), and the rotation.
+constexpr int kLocalArgs = 4;
+constexpr int kLocalPairs = kLocalArgs * (kLocalArgs + 1) / 2;
 
-using Gradient = Eigen::Matrix<double, 5, 1>;
-using Ad = Eigen::AutoDiffScalar<Gradient>;
+using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, kLocalArgs, 1>>;
+
+// Lower triangle of a symmetric matrix, row by row: entry (i, j), j <= i.
+constexpr std::size_t Pair(std::size_t i, std::size_t j) {
+  return i * (i + 1) / 2 + j;
+}
+
+// Second-order forward mode in u: a value with its gradient and Hessian (lower triangle), exact
+// to rounding, from one pass of the model.
+struct Taylor2 {
+  double value = 0.0;
+  std::array<double, kLocalArgs> gradient{};
+  std::array<double, kLocalPairs> hessian{};
+};
+
+Taylor2 Seed(double value, std::size_t i) {
+  Taylor2 r;
+  r.value = value;
+  r.gradient[i] = 1.0;
+  return r;
+}
+
+// a + sign b
+Taylor2 Combine(const Taylor2& a, const Taylor2& b, double sign) {
+  Taylor2 r;
+  r.value = a.value + sign * b.value;
+  for (std::size_t i = 0; i < kLocalArgs; ++i) {
+    r.gradient[i] = a.gradient[i] + sign * b.gradient[i];
+  }
+  for (std::size_t e = 0; e < kLocalPairs; ++e) {
+    r.hessian[e] = a.hessian[e] + sign * b.hessian[e];
+  }
+  return r;
+}
+
+Taylor2 operator+(const Taylor2& a, const Taylor2& b) {
+  return Combine(a, b, 1.0);
+}
+Taylor2 operator-(const Taylor2& a, const Taylor2& b) {
+  return Combine(a, b, -1.0);
+}
+Taylor2 operator+(Taylor2 a, double s) {
+  a.value += s;
+  return a;
+}
+Taylor2 operator+(double s, const Taylor2& a) {
+  return a + s;
+}
+Taylor2 operator*(double s, Taylor2 a) {
+  a.value *= s;
+  for (double& g : a.gradient) {
+    g *= s;
+  }
+  for (double& h : a.hessian) {
+    h *= s;
+  }
+  return a;
+}
+Taylor2 operator*(const Taylor2& a, double s) {
+  return s * a;
+}
+Taylor2 operator*(const Taylor2& a, const Taylor2& b) {
+  Taylor2 r;
+  r.value = a.value * b.value;
+  for (std::size_t i = 0; i < kLocalArgs; ++i) {
+    r.gradient[i] = a.value * b.gradient[i] + b.value * a.gradient[i];
+    for (std::size_t j = 0; j <= i; ++j) {
+      const std::size_t e = Pair(i, j);
+      r.hessian[e] = a.value * b.hessian[e] + b.value * a.hessian[e] +
+                     a.gradient[i] * b.gradient[j] + a.gradient[j] * b.gradient[i];
+    }
+  }
+  return r;
+}
+// f(a) from f, f' and f'' at a's value.
+Taylor2 Compose(const Taylor2& a, double f, double df, double d2f) {
+  Taylor2 r;
+  r.value = f;
+  for (std::size_t i = 0; i < kLocalArgs; ++i) {
+    r.gradient[i] = df * a.gradient[i];
+    for (std::size_t j = 0; j <= i; ++j) {
+      const std::size_t e = Pair(i, j);
+      r.hessian[e] = df * a.hessian[e] + d2f * a.gradient[i] * a.gradient[j];
+    }
+  }
+  return r;
+}
+Taylor2 operator/(double s, const Taylor2& a) {
+  const double inv = 1.0 / a.value;
+  return Compose(a, s * inv, -s * inv * inv, 2.0 * s * inv * inv * inv);
+}
+Taylor2 sqrt(const Taylor2& a) {
+  const double r = std::sqrt(a.value);
+  return Compose(a, r, 0.5 / r, -0.25 / (r * a.value));
+}
+Taylor2 sin(const Taylor2& a) {
+  const double s = std::sin(a.value);
+  return Compose(a, s, std::cos(a.value), -s);
+}
+Taylor2 cos(const Taylor2& a) {
+  const double c = std::cos(a.value);
+  return Compose(a, c, -std::sin(a.value), -c);
+}
+Taylor2 tan(const Taylor2& a) {
+  const double t = std::tan(a.value);
+  const double sec2 = 1.0 + t * t;
+  return Compose(a, t, sec2, 2.0 * t * sec2);
+}
 
 struct ModelConstants {
   double dt = 0.0;                // s
@@ -53,23 +162,27 @@ SteerGeometry<T> Geometry(const ModelConstants& c, const T& delta) {
   return {cos_slip, sin_slip, curvature};
 }
 
+// The rates at a heading `offset` from the interval's initial yaw, in the frame of that yaw.
 template <typename T>
-PoseRate<T> Rate(const ModelConstants& c, const T& yaw, const T& v, const SteerGeometry<T>& g) {
+PoseRate<T> Rate(const ModelConstants& c, const T& offset, const T& v, const SteerGeometry<T>& g) {
   using std::cos;
   using std::sin;
-  const T cos_yaw = cos(yaw);
-  const T sin_yaw = sin(yaw);
-  const T x = v * (cos_yaw * g.cos_slip - sin_yaw * g.sin_slip) - c.lateral_velocity * sin_yaw;
-  const T y = v * (sin_yaw * g.cos_slip + cos_yaw * g.sin_slip) + c.lateral_velocity * cos_yaw;
+  const T cos_offset = cos(offset);
+  const T sin_offset = sin(offset);
+  const T x =
+      v * (cos_offset * g.cos_slip - sin_offset * g.sin_slip) - c.lateral_velocity * sin_offset;
+  const T y =
+      v * (sin_offset * g.cos_slip + cos_offset * g.sin_slip) + c.lateral_velocity * cos_offset;
   const T yaw_rate = v * g.curvature + c.yaw_rate_offset;
   return {x, y, yaw_rate};
 }
 
-// One RK4 step's pose increment. v and delta are linear in time within the interval, so the
-// stages' v and delta are exact and the geometry at the midpoint is shared by stages 2 and 3.
+// One RK4 step's pose increment in the frame of the interval's initial yaw. v and delta are
+// linear in time within the interval, so the stages' v and delta are exact and the geometry at
+// the midpoint is shared by stages 2 and 3; stage 1 is at offset 0.
 template <typename T>
-PoseRate<T> PoseIncrement(const ModelConstants& c, const T& yaw, const T& v, const T& delta,
-                          const T& steer_rate, const T& accel) {
+PoseRate<T> LocalIncrement(const ModelConstants& c, const T& v, const T& delta, const T& steer_rate,
+                           const T& accel) {
   const double h = c.dt;
   const T delta_mid = delta + 0.5 * h * steer_rate;
   const T delta_end = delta + h * steer_rate;
@@ -78,13 +191,11 @@ PoseRate<T> PoseIncrement(const ModelConstants& c, const T& yaw, const T& v, con
   const SteerGeometry<T> g0 = Geometry(c, delta);
   const SteerGeometry<T> g_mid = Geometry(c, delta_mid);
   const SteerGeometry<T> g_end = Geometry(c, delta_end);
-  const PoseRate<T> k1 = Rate(c, yaw, v, g0);
-  const T yaw2 = yaw + 0.5 * h * k1.yaw;
-  const PoseRate<T> k2 = Rate(c, yaw2, v_mid, g_mid);
-  const T yaw3 = yaw + 0.5 * h * k2.yaw;
-  const PoseRate<T> k3 = Rate(c, yaw3, v_mid, g_mid);
-  const T yaw4 = yaw + h * k3.yaw;
-  const PoseRate<T> k4 = Rate(c, yaw4, v_end, g_end);
+  const PoseRate<T> k1{v * g0.cos_slip, v * g0.sin_slip + c.lateral_velocity,
+                       v * g0.curvature + c.yaw_rate_offset};
+  const PoseRate<T> k2 = Rate(c, T(0.5 * h * k1.yaw), v_mid, g_mid);
+  const PoseRate<T> k3 = Rate(c, T(0.5 * h * k2.yaw), v_mid, g_mid);
+  const PoseRate<T> k4 = Rate(c, T(h * k3.yaw), v_end, g_end);
   const double w = h / 6.0;
   const T dx = w * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
   const T dy = w * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y);
@@ -92,21 +203,13 @@ PoseRate<T> PoseIncrement(const ModelConstants& c, const T& yaw, const T& v, con
   return {dx, dy, dyaw};
 }
 
-// The increment at z = (yaw, v, delta, steer_rate, accel) with its gradient seeds.
-PoseRate<Ad> AdIncrement(const ModelConstants& c, const double* z) {
-  const Ad yaw(z[0], 5, 0);
-  const Ad v(z[1], 5, 1);
-  const Ad delta(z[2], 5, 2);
-  const Ad steer_rate(z[3], 5, 3);
-  const Ad accel(z[4], 5, 4);
-  return PoseIncrement(c, yaw, v, delta, steer_rate, accel);
+// The local increment at u = z + 1 (z = (yaw, v, delta, steer_rate, accel)), with derivatives.
+PoseRate<Ad> AdIncrement(const ModelConstants& c, const double* u) {
+  return LocalIncrement(c, Ad(u[0], kLocalArgs, 0), Ad(u[1], kLocalArgs, 1),
+                        Ad(u[2], kLocalArgs, 2), Ad(u[3], kLocalArgs, 3));
 }
-
-// Gradient in z of weights . increment(z).
-Gradient WeightedGradient(const ModelConstants& c, const double* z, const double* weights) {
-  const PoseRate<Ad> inc = AdIncrement(c, z);
-  return weights[0] * inc.x.derivatives() + weights[1] * inc.y.derivatives() +
-         weights[2] * inc.yaw.derivatives();
+PoseRate<Taylor2> Taylor2Increment(const ModelConstants& c, const double* u) {
+  return LocalIncrement(c, Seed(u[0], 0), Seed(u[1], 1), Seed(u[2], 2), Seed(u[3], 3));
 }
 
 ModelConstants Constants(const NmpcParams& p, double dt, double yaw_rate_offset,
@@ -144,8 +247,11 @@ void NmpcProblem::SetData(const NmpcMeasurement& measurement, const NmpcReferenc
 
 NmpcProblem::State NmpcProblem::Step(const State& x, const Input& u) const {
   const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
-  const PoseRate<double> inc = PoseIncrement(c, x[kYaw], x[kV], x[kDelta], u[0], u[1]);
-  return {x[kX] + inc.x, x[kY] + inc.y, x[kYaw] + inc.yaw, x[kV] + dt_ * u[1],
+  const PoseRate<double> local = LocalIncrement(c, x[kV], x[kDelta], u[0], u[1]);
+  const double cos_yaw = std::cos(x[kYaw]);
+  const double sin_yaw = std::sin(x[kYaw]);
+  return {x[kX] + cos_yaw * local.x - sin_yaw * local.y,
+          x[kY] + sin_yaw * local.x + cos_yaw * local.y, x[kYaw] + local.yaw, x[kV] + dt_ * u[1],
           x[kDelta] + dt_ * u[0]};
 }
 
@@ -238,14 +344,23 @@ void NmpcProblem::EvaluateIncrements(const double* w) {
   }
   const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
   for (int k = 0; k < n_; ++k) {
-    const PoseRate<Ad> ad = AdIncrement(c, w + StateIndex(k) + kYaw);
-    const Ad* outputs[3] = {&ad.x, &ad.y, &ad.yaw};
+    const double* z = w + StateIndex(k) + kYaw;
+    const PoseRate<Ad> local = AdIncrement(c, z + 1);
+    const double cos_yaw = std::cos(z[0]);
+    const double sin_yaw = std::sin(z[0]);
     Increment& inc = increments_[static_cast<std::size_t>(k)];
-    for (int r = 0; r < 3; ++r) {
-      inc.value[r] = outputs[r]->value();
-      for (int i = 0; i < kFree; ++i) {
-        inc.jacobian[r][i] = outputs[r]->derivatives()[i];
-      }
+    inc.value = {cos_yaw * local.x.value() - sin_yaw * local.y.value(),
+                 sin_yaw * local.x.value() + cos_yaw * local.y.value(), local.yaw.value()};
+    // d/d yaw rotates the position increment by 90 degrees; the yaw increment is yaw-free.
+    inc.jacobian[0][0] = -inc.value[1];
+    inc.jacobian[1][0] = inc.value[0];
+    inc.jacobian[2][0] = 0.0;
+    for (int i = 0; i < kLocalArgs; ++i) {
+      const double dx = local.x.derivatives()[i];
+      const double dy = local.y.derivatives()[i];
+      inc.jacobian[0][i + 1] = cos_yaw * dx - sin_yaw * dy;
+      inc.jacobian[1][i + 1] = sin_yaw * dx + cos_yaw * dy;
+      inc.jacobian[2][i + 1] = local.yaw.derivatives()[i];
     }
   }
   increments_valid_ = true;
@@ -475,39 +590,39 @@ bool NmpcProblem::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt
   }
   const NmpcParams& p = params_;
   const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
-  EvaluateIncrements(x);
+  static_assert(kLocalArgs + 1 == kFree && Pair(kFree, 0) == kHessianPerInterval);
   double* v = values;
   for (int k = 0; k < n_; ++k) {
     const double* z = x + StateIndex(k) + kYaw;
-    // The gap is x_{k+1} - x_k - increment: its Lagrangian term carries -lambda.
+    const PoseRate<Taylor2> local = Taylor2Increment(c, z + 1);
+    // The gap is x_{k+1} - x_k - increment: its Lagrangian term carries -lambda, whose position
+    // part is rotated into the frame of the interval's initial yaw (z[0]). With weights W there,
+    // W . local increment has the yaw derivatives -W . local and (W_y, -W_x) . d local / d u.
     const double* l = lambda + kStates * (k + 1);
-    const double weights[3] = {-l[kX], -l[kY], -l[kYaw]};
-    const Increment& inc = increments_[static_cast<std::size_t>(k)];
-    Gradient base;
-    for (int i = 0; i < kFree; ++i) {
-      base[i] = weights[0] * inc.jacobian[0][i] + weights[1] * inc.jacobian[1][i] +
-                weights[2] * inc.jacobian[2][i];
-    }
-    Eigen::Matrix<double, kFree, kFree> hess;
-    double zp[kFree];
-    std::copy_n(z, kFree, zp);
-    for (int i = 0; i < kFree; ++i) {
-      const double h = kHessianStep * std::max(1.0, std::abs(z[i]));
-      zp[i] = z[i] + h;
-      hess.col(i) = (WeightedGradient(c, zp, weights) - base) / (zp[i] - z[i]);
-      zp[i] = z[i];
-    }
-    // Cost: input effort on this interval, speed at node k (node 0 is fixed: no term).
-    hess(kSteerRate - kYaw, kSteerRate - kYaw) += obj_factor * 2.0 * dt_ * p.w_steer_rate;
-    hess(kAccel - kYaw, kAccel - kYaw) += obj_factor * 2.0 * dt_ * p.w_accel;
-    if (k > 0) {
-      hess(kV - kYaw, kV - kYaw) += obj_factor * 2.0 * dt_ * p.w_speed;
-    }
-    for (int i = 0; i < kFree; ++i) {
-      for (int j = 0; j <= i; ++j) {
-        *v++ = 0.5 * (hess(i, j) + hess(j, i));
+    const double cos_yaw = std::cos(z[0]);
+    const double sin_yaw = std::sin(z[0]);
+    const double wx = -(cos_yaw * l[kX] + sin_yaw * l[kY]);
+    const double wy = sin_yaw * l[kX] - cos_yaw * l[kY];
+    const double wyaw = -l[kYaw];
+    v[Pair(0, 0)] = -(wx * local.x.value + wy * local.y.value);
+    for (std::size_t i = 0; i < kLocalArgs; ++i) {
+      v[Pair(i + 1, 0)] = wy * local.x.gradient[i] - wx * local.y.gradient[i];
+      for (std::size_t j = 0; j <= i; ++j) {
+        const std::size_t e = Pair(i, j);
+        v[Pair(i + 1, j + 1)] =
+            wx * local.x.hessian[e] + wy * local.y.hessian[e] + wyaw * local.yaw.hessian[e];
       }
     }
+    // Cost: input effort on this interval, speed at node k (node 0 is fixed: no term).
+    constexpr std::size_t kRate = kSteerRate - kYaw;
+    constexpr std::size_t kAcc = kAccel - kYaw;
+    constexpr std::size_t kSpeed = kV - kYaw;
+    v[Pair(kRate, kRate)] += obj_factor * 2.0 * dt_ * p.w_steer_rate;
+    v[Pair(kAcc, kAcc)] += obj_factor * 2.0 * dt_ * p.w_accel;
+    if (k > 0) {
+      v[Pair(kSpeed, kSpeed)] += obj_factor * 2.0 * dt_ * p.w_speed;
+    }
+    v += kHessianPerInterval;
   }
   const double cr = std::cos(X_WR_.yaw);
   const double sr = std::sin(X_WR_.yaw);

@@ -26,8 +26,7 @@ namespace teleopsim::control {
 namespace {
 
 // Central differences with a step of 1e-6 relative are accurate to ~1e-9 relative on these
-// smooth functions; the Hessian itself is a forward difference (~1e-8). 1e-5 leaves margin and
-// still catches any wrong term (those are off by O(1)).
+// smooth functions. 1e-5 leaves margin and still catches any wrong term (those are off by O(1)).
 constexpr double kDerivativeRelTol = 1e-5;
 constexpr double kFiniteDifferenceStep = 1e-6;  // relative to max(1, |x|)
 // One RK4 step per 20 ms interval against the kinematic model's 1 ms fourth-order steps over
