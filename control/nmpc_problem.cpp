@@ -496,35 +496,20 @@ bool NmpcProblem::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, I
   Invalidate(new_x);
   if (values == nullptr) {
     int e = 0;
-    const auto add = [&](int row, int col) {
-      iRow[e] = row;
-      jCol[e] = col;
-      ++e;
-    };
     for (int i = 0; i < kStates; ++i) {
-      add(i, i);
+      iRow[e] = i;
+      jCol[e] = i;
+      ++e;
     }
+    // Gap block k + 1: all of (x_k, u_k, x_{k+1}), contiguous in w, row by row.
     for (int k = 0; k < n_; ++k) {
-      const int s = StateIndex(k);
-      const int next = StateIndex(k + 1);
-      const int r = kStates * (k + 1);
-      for (const int out : {kX, kY}) {
-        add(r + out, s + out);
-        for (int i = 0; i < kFree; ++i) {
-          add(r + out, s + kYaw + i);
+      for (int row = 0; row < kStates; ++row) {
+        for (int col = 0; col < kBlockColumns; ++col) {
+          iRow[e] = kStates * (k + 1) + row;
+          jCol[e] = StateIndex(k) + col;
+          ++e;
         }
-        add(r + out, next + out);
       }
-      for (int i = 0; i < kFree; ++i) {
-        add(r + kYaw, s + kYaw + i);
-      }
-      add(r + kYaw, next + kYaw);
-      add(r + kV, s + kV);
-      add(r + kV, s + kAccel);
-      add(r + kV, next + kV);
-      add(r + kDelta, s + kDelta);
-      add(r + kDelta, s + kSteerRate);
-      add(r + kDelta, next + kDelta);
     }
     return true;
   }
@@ -538,23 +523,20 @@ bool NmpcProblem::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool new_x, I
   v += kStates;
   for (int k = 0; k < n_; ++k) {
     const Increment& inc = increments_[static_cast<std::size_t>(k)];
-    for (int out = 0; out < 2; ++out) {
-      *v++ = -1.0;
+    std::fill_n(v, kJacobianPerBlock, 0.0);
+    const auto row = [&](int r) { return v + r * kBlockColumns; };
+    for (int r = 0; r < kStates; ++r) {
+      row(r)[r] = -1.0;           // x_k
+      row(r)[kStride + r] = 1.0;  // x_{k+1}
+    }
+    for (int r = 0; r < 3; ++r) {
       for (int i = 0; i < kFree; ++i) {
-        *v++ = -inc.jacobian[out][i];
+        row(r)[kYaw + i] -= inc.jacobian[r][i];
       }
-      *v++ = 1.0;
     }
-    for (int i = 0; i < kFree; ++i) {
-      *v++ = -(i == 0 ? 1.0 : 0.0) - inc.jacobian[2][i];
-    }
-    *v++ = 1.0;
-    *v++ = -1.0;
-    *v++ = -dt_;
-    *v++ = 1.0;
-    *v++ = -1.0;
-    *v++ = -dt_;
-    *v++ = 1.0;
+    row(kV)[kAccel] = -dt_;
+    row(kDelta)[kSteerRate] = -dt_;
+    v += kJacobianPerBlock;
   }
   return true;
 }

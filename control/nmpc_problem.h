@@ -140,7 +140,12 @@ class NmpcProblem final : public Ipopt::TNLP {
 
  private:
   static constexpr int kFree = 5;  // nonlinear arguments z of an interval's increment
-  static constexpr int kJacobianPerBlock = 26;
+  // A gap block's Jacobian is declared dense over (x_k, u_k, x_{k+1}), contiguous in w, though
+  // only 26 of its 60 entries can be non-zero: MUMPS then amalgamates whole stages, ~100 fronts
+  // per factorisation where the exact pattern gave ~400 of 1-2 unknowns, whose fixed costs
+  // dominated (measured: a warm solve 1.18 -> 0.76 ms, the same plans within 1e-9 m).
+  static constexpr int kBlockColumns = kStride + kStates;
+  static constexpr int kJacobianPerBlock = kStates * kBlockColumns;
   static constexpr int kHessianPerInterval = kFree * (kFree + 1) / 2;
   static constexpr int kTerminalHessian = 7;
 
