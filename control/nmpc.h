@@ -36,9 +36,9 @@ struct NmpcParams {
   double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)
   // Solver: the iteration caps are the compute budget (deterministic, never wall time). One
   // Newton step per sample from the shifted warm start (real-time-iteration style): measured
-  // (tools/bench/nmpc_bench.cpp, R 10 m circle then slalom at 26 km/h) 1.4 ms median, 2 ms p99,
-  // its plan within 1.4 cm of the converged one (cap 2: 2.5 ms, 6 mm; converging to tol takes
-  // 4-5 iterations, 4.3 ms). A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
+  // (tools/bench/nmpc_bench.cpp, R 10 m circle then slalom at 26 km/h) 0.75 ms median, 0.85 ms
+  // p99, its plan within 1.4 cm of the converged one (cap 2: 1.3 ms, 6 mm; converging to tol
+  // takes 4-5 iterations, 2.2 ms). A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
   int max_iterations = 1;             // warm solves
   int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
   double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
