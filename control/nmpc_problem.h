@@ -45,11 +45,14 @@ struct NmpcIterate {
 //   is a path tangent: comparing the yaw would pay for the kinematic slip (8 deg on R 10 m) and
 //   push a cornering car ~0.4 m outward.
 // Derivatives: the increment F - x depends nonlinearly only on z = (yaw, v, delta, delta_rate, a)
-// of its interval (contiguous in w); its 3 x 5 Jacobian comes from fixed-size Eigen forward
-// AutoDiff, the 5 x 5 Hessian of the multiplier-weighted increment from forward differences of
-// that AutoDiff gradient (~1e-8 relative; symmetrised), the cost's derivatives in closed form.
-// Evaluations are cached per point (Ipopt's new_x), so eval_g, eval_jac_g and eval_h at one point
-// share the work.
+// of its interval (contiguous in w), and on the yaw only through a rotation of the increment in
+// the frame of that yaw, a function of the other four. That local increment's Jacobian comes from
+// fixed-size Eigen forward AutoDiff, its Hessians from a second-order forward mode (exact to
+// rounding), both rotated into the 3 x 5 Jacobian and the 5 x 5 Hessian of the multiplier-weighted
+// increment; the cost's derivatives are in closed form. Evaluations are cached per point (Ipopt's
+// new_x): eval_g already computes the increments with their Jacobians, since Ipopt asks for the
+// Jacobian at every point whose constraints it keeps (the start and each accepted trial point), so
+// eval_g and eval_jac_g at one point share one AutoDiff pass.
 class NmpcProblem final : public Ipopt::TNLP {
  public:
   static constexpr int kStates = 5;
@@ -137,7 +140,12 @@ class NmpcProblem final : public Ipopt::TNLP {
 
  private:
   static constexpr int kFree = 5;  // nonlinear arguments z of an interval's increment
-  static constexpr int kJacobianPerBlock = 26;
+  // A gap block's Jacobian is declared dense over (x_k, u_k, x_{k+1}), contiguous in w, though
+  // only 26 of its 60 entries can be non-zero: MUMPS then amalgamates whole stages, ~100 fronts
+  // per factorisation where the exact pattern gave ~400 of 1-2 unknowns, whose fixed costs
+  // dominated (measured: a warm solve 1.18 -> 0.76 ms, the same plans within 1e-9 m).
+  static constexpr int kBlockColumns = kStride + kStates;
+  static constexpr int kJacobianPerBlock = kStates * kBlockColumns;
   static constexpr int kHessianPerInterval = kFree * (kFree + 1) / 2;
   static constexpr int kTerminalHessian = 7;
 
@@ -148,8 +156,8 @@ class NmpcProblem final : public Ipopt::TNLP {
   };
 
   void Invalidate(bool new_x);
-  // Fills increments_ (values; with Jacobians if `jacobian`) at w unless cached.
-  void EvaluateIncrements(const double* w, bool jacobian);
+  // Fills increments_ (values and Jacobians) at w unless cached.
+  void EvaluateIncrements(const double* w);
   // Terminal position error in the reference's frame: longitudinal, lateral, m.
   std::array<double, 2> PositionError(const double* x_terminal) const;
   // Terminal course (yaw + beta(delta)) minus the reference heading, rad.
@@ -171,8 +179,7 @@ class NmpcProblem final : public Ipopt::TNLP {
   double v_ref_ = 0.0;
 
   std::vector<Increment> increments_;
-  bool values_valid_ = false;
-  bool jacobians_valid_ = false;
+  bool increments_valid_ = false;
 
   NmpcIterate start_;
   NmpcIterate solution_;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -24,8 +26,7 @@ namespace teleopsim::control {
 namespace {
 
 // Central differences with a step of 1e-6 relative are accurate to ~1e-9 relative on these
-// smooth functions; the Hessian itself is a forward difference (~1e-8). 1e-5 leaves margin and
-// still catches any wrong term (those are off by O(1)).
+// smooth functions. 1e-5 leaves margin and still catches any wrong term (those are off by O(1)).
 constexpr double kDerivativeRelTol = 1e-5;
 constexpr double kFiniteDifferenceStep = 1e-6;  // relative to max(1, |x|)
 // One RK4 step per 20 ms interval against the kinematic model's 1 ms fourth-order steps over
@@ -37,6 +38,8 @@ constexpr double kModelLinearTol = 1e-9;  // m/s, rad
 // Bounds are honoured exactly (Ipopt projects its final iterate into the original bounds); the
 // plant's speed loop follows the request within rounding.
 constexpr double kBoundTol = 1e-9;
+// A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref (nmpc.h).
+constexpr double kStandstillTol = 0.05;  // m/s
 // Tracking: the kinematic plant with the NMPC's own model, references 1 s ahead on the path.
 // The circle is entered in its steady state, so the error is the one-iteration cap's residual
 // (measured 1.6 mm); in the lane change the terminal-pose cost cuts the S slightly (8 mm).
@@ -399,6 +402,24 @@ TEST(Nmpc, SpeedAboveALoweredLimitStaysFeasible) {
   EXPECT_LE(r.states.back().speed, low + kBoundTol);
 }
 
+TEST(Nmpc, AZeroLimitKeepsTheProblemStructure) {
+  // V_ref 0 at a standstill makes the speed bounds of every node coincide at 0; those speeds
+  // must stay variables (Ipopt reuses the first solve's structure), so the car sets off when
+  // the limit rises, and stops again when it drops back to 0.
+  const NmpcParams params;
+  Nmpc nmpc(params);
+  const Circle circle;
+  KinematicState start = circle.Start();
+  start.speed = 0.0;
+  const LoopResult go = RunLoop(
+      &nmpc, circle.path, start, [](double t) { return t < 0.5 ? 0.0 : kSpeed; }, 250);
+  EXPECT_GE(go.states.back().speed, 0.9 * kSpeed);
+  const LoopResult stop = RunLoop(
+      &nmpc, circle.path, go.states.back(), [](double) { return 0.0; }, 150);
+  EXPECT_LE(stop.states.back().speed, kStandstillTol);
+  EXPECT_EQ(nmpc.stats().failed, 0);
+}
+
 TEST(Nmpc, ForcedFailuresWalkTheFallbackChain) {
   NmpcParams params;
   ASSERT_EQ(params.max_consecutive_failures, 3);
@@ -468,6 +489,25 @@ TEST(Nmpc, RealtimeDeadlineCapsTheSolve) {
   EXPECT_EQ(out.status, NmpcStatus::kCapped);
   EXPECT_EQ(out.iterations, 0);
   EXPECT_EQ(out.fallback, NmpcFallback::kNone);
+}
+
+TEST(Nmpc, IpoptCpuTimingIsBoundToTheStubs) {
+  // control/nmpc.cpp replaces Ipopt::CpuTime and Ipopt::SysTime (getrusage per timed task): the
+  // CPU time of a solve, which libipopt sums from its own calls, is then exactly 0.
+  NmpcParams params;
+  params.max_iterations = 3;
+  const Ipopt::SmartPtr<NmpcProblem> problem = new NmpcProblem(params);
+  problem->SetData({{0.0, 0.0, 0.0}, kSpeed, 0.0}, {{kSpeed, 1.0, 0.0}, kSpeed});
+  problem->Rollout({0.0, 0.0}, &problem->start());
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  ASSERT_TRUE(app->Options()->SetIntegerValue("print_level", 0));
+  ASSERT_TRUE(app->Options()->SetStringValue("sb", "yes"));
+  ASSERT_TRUE(app->Options()->SetIntegerValue("max_iter", params.max_iterations));
+  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  app->OptimizeTNLP(problem);
+  ASSERT_EQ(app->Statistics()->IterationCount(), params.max_iterations);
+  EXPECT_EQ(app->Statistics()->TotalCpuTime(), 0.0);
+  EXPECT_GT(app->Statistics()->TotalWallclockTime(), 0.0);
 }
 
 TEST(NmpcClosedLoop, TracksACircle) {
