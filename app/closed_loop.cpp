@@ -285,14 +285,14 @@ Command ClosedLoop::Operate(const StateFrame& frame, double t) {
             : decider_.Decide(track_, frame.X_WV, frame.speed, tau);
     return command;
   }
-  if (settings_.mode.driver == DriverKind::kHumanSteering) {
-    command.road_wheel = human_.RoadWheel(steer);
-    return command;
-  }
   Pose2 pose = frame.X_WV;
   if (settings_.mode.smith) {
     predicted_ = smith_.Predict(frame, t);
     pose = predicted_;
+  }
+  if (settings_.mode.driver == DriverKind::kHumanSteering) {
+    command.road_wheel = human_.RoadWheel(steer);
+    return command;
   }
   command.road_wheel = settings_.mode.driver == DriverKind::kLookahead
                            ? lookahead_.Steer(track_, pose, frame.speed, gain_)

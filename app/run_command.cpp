@@ -54,8 +54,9 @@ int Run(const RunOptions& o) {
   }
   if (!o.human_input.empty()) {
     if (!settings.mode.human) {
-      throw std::runtime_error("--human-input: mode '" + std::string(settings.mode.name) +
-                               "' has no person in the loop (human-srpt, human-direct)");
+      throw std::runtime_error(
+          "--human-input: mode '" + std::string(settings.mode.name) +
+          "' has no person in the loop (human-srpt, human-direct, human-smith)");
     }
     human = RecordedHumanInput::Read(o.human_input).AsSteer();
   }

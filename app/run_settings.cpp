@@ -15,6 +15,7 @@ const std::vector<ModeInfo>& Modes() {
       {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, true, false},
       {Mode::kHumanSrpt, "human-srpt", DriverKind::kReferencePose, true, false, true, true},
       {Mode::kHumanDirect, "human-direct", DriverKind::kHumanSteering, true, false, true, true},
+      {Mode::kHumanSmith, "human-smith", DriverKind::kHumanSteering, true, true, true, true},
   };
   return modes;
 }

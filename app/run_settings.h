@@ -26,6 +26,7 @@ enum class Mode {
   kDelaySrpt,
   kHumanSrpt,    // a person places the reference pose (paper eq. 6), GUI or recorded input
   kHumanDirect,  // a person steers directly, GUI or recorded input
+  kHumanSmith,   // a person steers directly, shown the Smith-predicted pose as well
 };
 
 enum class DriverKind { kLookahead, kStanley, kReferencePose, kHumanSteering };

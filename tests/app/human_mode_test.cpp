@@ -9,6 +9,7 @@
 #include "app/config_keys.h"
 #include "app/human_input.h"
 #include "app/run_keys.h"
+#include "app/timeseries_reader.h"
 #include "app/vehicle_keys.h"
 #include "tests/app/run_cli.h"
 
@@ -50,9 +51,9 @@ HumanSteer Attentive(const physics::Track& track, const ClosedLoopRun* const* ru
   };
 }
 
-TEST(HumanModes, AScriptedPersonDrivesEitherModeAndTheInputIsLogged) {
+TEST(HumanModes, AScriptedPersonDrivesEveryHumanModeAndTheInputIsLogged) {
   const Fixture f;
-  for (const char* mode : {"human-srpt", "human-direct"}) {
+  for (const char* mode : {"human-srpt", "human-direct", "human-smith"}) {
     const ClosedLoopRun* view = nullptr;
     ClosedLoopRun run(f.track, f.vehicle, f.Settings(mode), false, {}, Attentive(f.track, &view));
     view = &run;
@@ -65,7 +66,11 @@ TEST(HumanModes, AScriptedPersonDrivesEitherModeAndTheInputIsLogged) {
     // one row per 30 Hz operator tick
     const RecordedHumanInput input = RecordedHumanInput::Parse(r.human_input_csv, mode);
     EXPECT_NEAR(static_cast<double>(input.size()), 30.0 * r.timing.sim_s, 2.0) << mode;
-    EXPECT_EQ(r.nmpc_csv.empty(), std::string(mode) == "human-direct") << mode;
+    EXPECT_EQ(r.nmpc_csv.empty(), std::string(mode) != "human-srpt") << mode;
+    // human-smith shows the person the Smith-predicted pose too, and logs it
+    const std::vector<TimeseriesRow> rows = ParseTimeseries(r.timeseries_csv, mode);
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.back().predicted.has_value(), std::string(mode) == "human-smith") << mode;
   }
 }
 
