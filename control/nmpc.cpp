@@ -70,47 +70,9 @@ bool AllFinite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
 
-}  // namespace
-
-struct Nmpc::Impl {
-  explicit Impl(const NmpcParams& p);
-
-  // The shifted warm start or the cold rollout into problem->start().
-  void PrepareStart(bool warm, const NmpcMeasurement& measurement);
-  // Commands and path from `iterate` shifted by `shift` intervals, applied to the measurement.
-  void FromPlan(const NmpcIterate& iterate, int shift, const NmpcMeasurement& measurement,
-                NmpcOutput* out) const;
-  void SafeTracker(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                   NmpcOutput* out) const;
-  // The options that differ between warm and cold solves and between a first and a repeated
-  // structure; Ipopt keeps them between solves.
-  void Configure(bool warm);
-
-  NmpcParams params;
-  NmpcProblem* problem;               // owned by tnlp
-  Ipopt::SmartPtr<Ipopt::TNLP> tnlp;  // the same object, as Ipopt holds it
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
-  bool optimized_once = false;  // ReOptimizeTNLP needs a first OptimizeTNLP
-  NmpcIterate plan;             // the last good solution
-  bool have_plan = false;
-  int plan_age = 0;  // intervals since the plan was computed
-  int consecutive_failures = 0;
-  bool cold_pending = false;  // the next solve restarts cold (after the safe tracker)
-  int forced_failures = 0;
-  // Ipopt's spaces, index maps and linear-solver structure from the last solve can be reused
-  // (warm_start_same_structure): that solve got through at least one iteration.
-  bool structure_ready = false;
-  // The per-solve options as last set, so that only a change is set again.
-  std::optional<std::pair<bool, bool>> configured;  // (warm, structure_ready)
-  NmpcStats stats;
-};
-
-Nmpc::Impl::Impl(const NmpcParams& p)
-    : params(Validated(p)),
-      problem(new NmpcProblem(params)),
-      tnlp(problem),
-      app(IpoptApplicationFactory()) {
-  plan = problem->start();
+// An application with the options every solve shares; the per-solve ones are SetSolveOptions'.
+Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const NmpcParams& p) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   SetOption(o, "print_level", 0);
   SetOption(o, "sb", "yes");
@@ -143,9 +105,20 @@ Nmpc::Impl::Impl(const NmpcParams& p)
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt initialisation failed");
   }
+  return app;
 }
 
-void Nmpc::Impl::PrepareStart(bool warm, const NmpcMeasurement& measurement) {
+// The options that differ between warm and cold solves.
+void SetSolveOptions(Ipopt::OptionsList& o, bool warm, int max_iterations) {
+  SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
+  SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
+  SetOption(o, "max_iter", max_iterations);
+}
+
+// The shifted warm start (`plan` aged `plan_age` intervals) or the cold rollout into
+// problem->start(); the problem holds the solve's data already.
+void PrepareStart(bool warm, const NmpcIterate& plan, int plan_age,
+                  const NmpcMeasurement& measurement, NmpcProblem* problem) {
   NmpcIterate& start = problem->start();
   if (!warm) {
     problem->Rollout({0.0, 0.0}, &start);
@@ -164,12 +137,51 @@ void Nmpc::Impl::PrepareStart(bool warm, const NmpcMeasurement& measurement) {
   std::copy(x0.begin(), x0.end(), start.w.begin());
 }
 
+}  // namespace
+
+struct Nmpc::Impl {
+  explicit Impl(const NmpcParams& p);
+
+  // Commands and path from `iterate` shifted by `shift` intervals, applied to the measurement.
+  void FromPlan(const NmpcIterate& iterate, int shift, const NmpcMeasurement& measurement,
+                NmpcOutput* out) const;
+  void SafeTracker(const NmpcMeasurement& measurement, const NmpcReference& reference,
+                   NmpcOutput* out) const;
+  // The options that differ between warm and cold solves and between a first and a repeated
+  // structure; Ipopt keeps them between solves.
+  void Configure(bool warm);
+
+  NmpcParams params;
+  NmpcProblem* problem;               // owned by tnlp
+  Ipopt::SmartPtr<Ipopt::TNLP> tnlp;  // the same object, as Ipopt holds it
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool optimized_once = false;  // ReOptimizeTNLP needs a first OptimizeTNLP
+  NmpcIterate plan;             // the last good solution
+  bool have_plan = false;
+  int plan_age = 0;  // intervals since the plan was computed
+  int consecutive_failures = 0;
+  bool cold_pending = false;  // the next solve restarts cold (after the safe tracker)
+  int forced_failures = 0;
+  // Ipopt's spaces, index maps and linear-solver structure from the last solve can be reused
+  // (warm_start_same_structure): that solve got through at least one iteration.
+  bool structure_ready = false;
+  // The per-solve options as last set, so that only a change is set again.
+  std::optional<std::pair<bool, bool>> configured;  // (warm, structure_ready)
+  NmpcStats stats;
+};
+
+Nmpc::Impl::Impl(const NmpcParams& p)
+    : params(Validated(p)),
+      problem(new NmpcProblem(params)),
+      tnlp(problem),
+      app(MakeApplication(params)) {
+  plan = problem->start();
+}
+
 void Nmpc::Impl::Configure(bool warm) {
   Ipopt::OptionsList& o = *app->Options();
   if (!configured || configured->first != warm) {
-    SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
-    SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
-    SetOption(o, "max_iter", warm ? params.max_iterations : params.cold_max_iterations);
+    SetSolveOptions(o, warm, warm ? params.max_iterations : params.cold_max_iterations);
   }
   if (!configured || configured->second != structure_ready) {
     SetOption(o, "warm_start_same_structure", structure_ready ? "yes" : "no");
@@ -245,7 +257,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
   }
   const bool warm = s.have_plan && !s.cold_pending;
   const bool cold_restart = s.cold_pending;
-  s.PrepareStart(warm, measurement);
+  PrepareStart(warm, s.plan, s.plan_age, measurement, &problem);
 
   s.Configure(warm);
   problem.set_deadline(
@@ -301,6 +313,41 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
       s.have_plan = false;
       s.cold_pending = true;
     }
+  }
+  out.solve_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)
+          .count();
+  return out;
+}
+
+NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
+                                int max_iterations) const {
+  if (max_iterations < 0) {
+    throw std::invalid_argument("ProbeConverged: max_iterations >= 0");
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Impl& s = *impl_;
+  // A problem and an application of its own, both fresh: the controller's keep the start, the
+  // solution and Ipopt's reused structures (MUMPS' workspace among them), which must not change.
+  auto* problem = new NmpcProblem(s.params);
+  const Ipopt::SmartPtr<Ipopt::TNLP> tnlp(problem);
+  problem->SetData(measurement, reference);
+  // As Solve: the plan ages by this interval first.
+  const bool warm = s.have_plan && !s.cold_pending;
+  PrepareStart(warm, s.plan, s.plan_age + 1, measurement, problem);
+  const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.params);
+  SetSolveOptions(*app->Options(), warm, max_iterations);
+  const Ipopt::ApplicationReturnStatus ipopt_status = app->OptimizeTNLP(tnlp);
+
+  NmpcOutput out;
+  out.status = Classify(ipopt_status, false);
+  if (out.status != NmpcStatus::kFailed &&
+      (!problem->has_solution() || !AllFinite(problem->solution().w))) {
+    out.status = NmpcStatus::kFailed;
+  }
+  out.iterations = problem->iterations();
+  if (out.status != NmpcStatus::kFailed) {
+    s.FromPlan(problem->solution(), 0, measurement, &out);
   }
   out.solve_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start)

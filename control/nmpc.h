@@ -130,6 +130,15 @@ class Nmpc {
 
   NmpcOutput Solve(const NmpcMeasurement& measurement, const NmpcReference& reference);
 
+  // Benchmark and analysis hook: the problem the next Solve(measurement, reference) would solve,
+  // from the same start (the shifted warm start, or the cold rollout when that solve would be
+  // cold), with the controller's options but up to `max_iterations` iterations (warm or cold),
+  // no realtime deadline and no forced failure. It uses an Ipopt application and problem of its
+  // own and changes nothing of the controller, so later solves are bit-identical to a run
+  // without probes. The output's fallback is kNone; its path is empty when the probe fails.
+  NmpcOutput ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
+                            int max_iterations) const;
+
   // Flushes the warm start and the failure count (vehicle reset); the next solve is cold.
   void Reset();
 

@@ -48,6 +48,9 @@ constexpr double kCircleTrackingTol = 0.005;     // m
 constexpr double kLaneChangeTrackingTol = 0.02;  // m
 // Two wrappings of the same yaw differ by 2 pi in the last bits only.
 constexpr double kWrapTol = 1e-8;
+// The one-iteration plan's distance from the converged one on the settled circle: measured
+// 4.5 mm, about 3x (nmpc.h quotes 1.4 cm on the circle-then-slalom benchmark).
+constexpr double kSettledCapTol = 0.015;  // m
 
 constexpr double kSpeed = 26.0 / 3.6;  // m/s
 constexpr double kDt = 0.02;           // NMPC period, s
@@ -73,9 +76,12 @@ struct LoopResult {
 // The NMPC at 50 Hz on the kinematic model (1 ms steps, its rate-limited actuator). The model's
 // speed loop v' = k (target - v) gets target = v + a / k, so it starts each period at the
 // requested acceleration a and reaches v + a dt (1 - k dt / 2): never above the plan's v_1.
+// `before_solve` sees each solve's inputs first (probes).
 LoopResult RunLoop(Nmpc* nmpc, const ReferencePath& path, KinematicState state,
                    const std::function<double(double)>& v_ref, int steps,
-                   const std::function<Pose2(const Pose2&)>& wrap = nullptr) {
+                   const std::function<Pose2(const Pose2&)>& wrap = nullptr,
+                   const std::function<void(const NmpcMeasurement&, const NmpcReference&)>&
+                       before_solve = nullptr) {
   const KinematicModelParams plant;
   LoopResult result;
   std::size_t hint = 0;
@@ -90,6 +96,9 @@ LoopResult RunLoop(Nmpc* nmpc, const ReferencePath& path, KinematicState state,
       r.X_WR = wrap(r.X_WR);
     }
     result.states.push_back(state);
+    if (before_solve) {
+      before_solve(m, r);
+    }
     const NmpcOutput out = nmpc->Solve(m, r);
     result.max_steer_step =
         std::max(result.max_steer_step, std::abs(out.road_wheel_cmd - state.road_wheel));
@@ -587,6 +596,107 @@ TEST(NmpcClosedLoop, SameInputsGiveBitIdenticalCommands) {
       EXPECT_EQ(a[i].path[k].yaw, b[i].path[k].yaw);
     }
   }
+}
+
+// --- The converged probe -------------------------------------------------------------------
+
+void ExpectBitIdentical(const NmpcOutput& a, const NmpcOutput& b, std::size_t i) {
+  EXPECT_EQ(a.road_wheel_cmd, b.road_wheel_cmd) << i;
+  EXPECT_EQ(a.accel_cmd, b.accel_cmd) << i;
+  EXPECT_EQ(a.status, b.status) << i;
+  EXPECT_EQ(a.fallback, b.fallback) << i;
+  EXPECT_EQ(a.iterations, b.iterations) << i;
+  ASSERT_EQ(a.path.size(), b.path.size()) << i;
+  for (std::size_t k = 0; k < a.path.size(); ++k) {
+    EXPECT_EQ(a.path[k].x, b.path[k].x) << i;
+    EXPECT_EQ(a.path[k].y, b.path[k].y) << i;
+    EXPECT_EQ(a.path[k].yaw, b.path[k].yaw) << i;
+  }
+}
+
+double MaxPathDistance(const NmpcOutput& a, const NmpcOutput& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < std::min(a.path.size(), b.path.size()); ++k) {
+    worst = std::max(worst, std::hypot(a.path[k].x - b.path[k].x, a.path[k].y - b.path[k].y));
+  }
+  return worst;
+}
+
+TEST(NmpcProbe, LeavesTheControllerBitIdentical) {
+  // The closed-loop circle, then the fallback chain and a cold restart: one controller probed
+  // (to convergence) before every solve, one never.
+  const Circle circle;
+  int probes = 0;
+  const auto run = [&](bool probe) {
+    Nmpc nmpc{NmpcParams{}};
+    const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
+      if (probe) {
+        nmpc.ProbeConverged(m, r, 50);
+        ++probes;
+      }
+    };
+    LoopResult r =
+        RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
+    nmpc.ForceFailures(4);
+    const LoopResult tail =
+        RunLoop(&nmpc, circle.path, r.states.back(), kConstantSpeed, 40, nullptr, before);
+    r.outputs.insert(r.outputs.end(), tail.outputs.begin(), tail.outputs.end());
+    return std::pair(r.outputs, nmpc.stats());
+  };
+  const auto [plain, plain_stats] = run(false);
+  const auto [probed, probed_stats] = run(true);
+  ASSERT_EQ(probes, 140);
+  ASSERT_EQ(plain.size(), probed.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    ExpectBitIdentical(plain[i], probed[i], i);
+  }
+  EXPECT_EQ(plain_stats.solves, probed_stats.solves);
+  EXPECT_EQ(plain_stats.converged, probed_stats.converged);
+  EXPECT_EQ(plain_stats.capped, probed_stats.capped);
+  EXPECT_EQ(plain_stats.failed, probed_stats.failed);
+  EXPECT_EQ(plain_stats.shifted_plan, probed_stats.shifted_plan);
+  EXPECT_EQ(plain_stats.safe_tracker, probed_stats.safe_tracker);
+  EXPECT_EQ(plain_stats.cold_starts, probed_stats.cold_starts);
+  EXPECT_EQ(plain_stats.iterations, probed_stats.iterations);
+  EXPECT_EQ(plain_stats.max_iterations_seen, probed_stats.max_iterations_seen);
+}
+
+TEST(NmpcProbe, AtTheControllersCapReproducesTheNextSolve) {
+  // The probe's start is the next solve's: with that solve's own cap (cold first, then warm) it
+  // takes the same steps, bit for bit, in its fresh application.
+  const Circle circle;
+  const NmpcParams params;
+  Nmpc nmpc{params};
+  std::vector<NmpcOutput> probes;
+  const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
+    const bool cold = probes.empty();
+    probes.push_back(
+        nmpc.ProbeConverged(m, r, cold ? params.cold_max_iterations : params.max_iterations));
+  };
+  const LoopResult r =
+      RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
+  ASSERT_EQ(probes.size(), r.outputs.size());
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    ExpectBitIdentical(probes[i], r.outputs[i], i);
+  }
+}
+
+TEST(NmpcProbe, ConvergesWhereTheCappedPlansSettle) {
+  // In the circle's steady state every problem is the last one rotated, so the capped plans
+  // settle on the converged one; the probe must converge there.
+  const Circle circle;
+  Nmpc nmpc{NmpcParams{}};
+  const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 500);
+  KinematicState state = r.states.back();
+  const std::size_t hint = circle.path.Closest(state.X_WV, 0);
+  const NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
+  const NmpcReference ref{circle.path.Reference(hint, kSpeed * kLookahead), kSpeed};
+  const NmpcOutput probe = nmpc.ProbeConverged(m, ref, 50);
+  const NmpcOutput capped = nmpc.Solve(m, ref);
+  ASSERT_EQ(probe.status, NmpcStatus::kConverged);
+  ASSERT_EQ(capped.status, NmpcStatus::kCapped);
+  EXPECT_GT(probe.iterations, capped.iterations);
+  EXPECT_LE(MaxPathDistance(probe, capped), kSettledCapTol);
 }
 
 }  // namespace
