@@ -1,12 +1,15 @@
 // The NMPC's cost on a real lap: the inputs of every solve of a delay-srpt run at 26 km/h on the
 // paper track (recorded once, at start-up), replayed into a fresh controller in order, so the
-// warm starts see the lap's own sequence. Also the capped solutions' distance from fully
-// converged ones on the same inputs. Wall-clock figures only.
+// warm starts see the lap's own sequence. Also each capped solution's distance from the fully
+// converged solution of the same problem from the same warm start.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
 
 #include "app/closed_loop.h"
 #include "app/config_keys.h"
@@ -63,34 +66,81 @@ void BM_NmpcReplayLap(benchmark::State& state) {
 }
 BENCHMARK(BM_NmpcReplayLap)->Iterations(1)->Unit(benchmark::kSecond);
 
-// The experiments' capped plans against plans converged from the same warm start: the same
-// inputs go to two controllers, one with the cap, one allowed to converge.
+// A placement (run start, reset after leaving the track) shows as a jump of the measured pose:
+// a 20 ms interval at 26 km/h moves 0.14 m.
+constexpr double kPlacementJumpM = 1.0;
+constexpr std::size_t kAfterPlacementSolves = 50;  // 1 s
+constexpr int kProbeMaxIterations = 100;
+constexpr double kPathTolM = 0.05;  // the accuracy target's
+
+struct PathDiffs {
+  std::vector<double> m;  // a failed capped solve counts as infinitely far
+  void Report(benchmark::State& state, const std::string& prefix) const {
+    state.counters[prefix + "_n"] = static_cast<double>(m.size());
+    if (m.empty()) {
+      return;
+    }
+    state.counters[prefix + "_within_5cm_pct"] =
+        100.0 *
+        static_cast<double>(
+            std::count_if(m.begin(), m.end(), [](double d) { return d <= kPathTolM; })) /
+        static_cast<double>(m.size());
+    state.counters[prefix + "_median_m"] = Quantile(m, 0.5);
+    state.counters[prefix + "_p99_m"] = Quantile(m, 0.99);
+    state.counters[prefix + "_max_m"] = Quantile(m, 1.0);
+  }
+};
+
+// Each capped plan against the converged solution of its own problem: before every solve the
+// controller is probed (Nmpc::ProbeConverged, from the warm start that solve uses), then solves
+// capped; the distance is the largest over the horizon's nodes. At a placement the controller
+// is reset, as SrptController is in the run, so no warm start spans the jump. Splits: solves
+// within 1 s of a placement or not, and whether the probe itself converged.
 void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
   const control::NmpcInputLog& lap = RecordedLap();
-  control::NmpcParams converged_params = lap.params;
-  converged_params.max_iterations = 50;
-  std::vector<double> distance;
+  PathDiffs all, after_placement, steady, probe_converged, probe_not_converged;
+  int probe_failed = 0;
+  int placements = 0;
   for (auto _ : state) {
-    control::Nmpc capped(lap.params);
-    control::Nmpc converged(converged_params);
-    for (const auto& [measurement, reference] : lap.inputs) {
-      const control::NmpcOutput a = capped.Solve(measurement, reference);
-      const control::NmpcOutput b = converged.Solve(measurement, reference);
-      double worst = 0.0;
-      for (std::size_t i = 0; i < std::min(a.path.size(), b.path.size()); ++i) {
-        worst = std::max(worst, std::hypot(a.path[i].x - b.path[i].x, a.path[i].y - b.path[i].y));
+    control::Nmpc nmpc(lap.params);
+    std::size_t since_placement = 0;
+    for (std::size_t i = 0; i < lap.inputs.size(); ++i) {
+      const auto& [measurement, reference] = lap.inputs[i];
+      if (i == 0 ||
+          std::hypot(measurement.X_WV.x - lap.inputs[i - 1].first.X_WV.x,
+                     measurement.X_WV.y - lap.inputs[i - 1].first.X_WV.y) > kPlacementJumpM) {
+        nmpc.Reset();
+        since_placement = 0;
+        ++placements;
       }
-      distance.push_back(worst);
+      const control::NmpcOutput probe =
+          nmpc.ProbeConverged(measurement, reference, kProbeMaxIterations);
+      const control::NmpcOutput capped = nmpc.Solve(measurement, reference);
+      const bool placed = since_placement++ < kAfterPlacementSolves;
+      if (probe.status == control::NmpcStatus::kFailed) {
+        ++probe_failed;
+        continue;
+      }
+      double worst = capped.status == control::NmpcStatus::kFailed
+                         ? std::numeric_limits<double>::infinity()
+                         : 0.0;
+      for (std::size_t k = 0; k < std::min(capped.path.size(), probe.path.size()); ++k) {
+        worst = std::max(worst, std::hypot(capped.path[k].x - probe.path[k].x,
+                                           capped.path[k].y - probe.path[k].y));
+      }
+      all.m.push_back(worst);
+      (placed ? after_placement : steady).m.push_back(worst);
+      (probe.status == control::NmpcStatus::kConverged ? probe_converged : probe_not_converged)
+          .m.push_back(worst);
     }
   }
-  state.counters["path_diff_median_m"] = Quantile(distance, 0.5);
-  state.counters["path_diff_p99_m"] = Quantile(distance, 0.99);
-  state.counters["path_diff_max_m"] = Quantile(distance, 1.0);
-  state.counters["within_5cm_pct"] =
-      100.0 *
-      static_cast<double>(
-          std::count_if(distance.begin(), distance.end(), [](double d) { return d <= 0.05; })) /
-      static_cast<double>(distance.size());
+  state.counters["placements"] = placements;
+  state.counters["probe_failed"] = probe_failed;
+  all.Report(state, "all");
+  after_placement.Report(state, "placed1s");
+  steady.Report(state, "steady");
+  probe_converged.Report(state, "probe_conv");
+  probe_not_converged.Report(state, "probe_notconv");
 }
 BENCHMARK(BM_NmpcReplayCappedVsConverged)->Iterations(1)->Unit(benchmark::kSecond);
 
