@@ -70,7 +70,8 @@ BENCHMARK(BM_NmpcReplayLap)->Iterations(1)->Unit(benchmark::kSecond);
 // a 20 ms interval at 26 km/h moves 0.14 m.
 constexpr double kPlacementJumpM = 1.0;
 constexpr std::size_t kAfterPlacementSolves = 50;  // 1 s
-constexpr int kProbeMaxIterations = 100;
+// The lap's hardest probes (region G's slide) take up to 144 iterations; at 100 some stopped.
+constexpr int kProbeMaxIterations = 1000;
 constexpr double kPathTolM = 0.05;  // the accuracy target's
 
 struct PathDiffs {
