@@ -1,5 +1,5 @@
 // The on-board NMPC (DESIGN.md section 7): the TNLP's derivatives, the prediction model, warm
-// start, bounds, the fallback chain, closed-loop tracking on the kinematic model, determinism.
+// start, bounds, the fallback chain and the realtime deadline.
 #include "control/nmpc.h"
 
 #include <gtest/gtest.h>
@@ -20,107 +20,13 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc_problem.h"
+#include "tests/control/nmpc_loop.h"
 #include "tests/control/reference_path.h"
 
 namespace teleopsim::control {
 namespace {
 
-// Central differences with a step of 1e-6 relative are accurate to ~1e-9 relative on these
-// smooth functions. 1e-5 leaves margin and still catches any wrong term (those are off by O(1)).
-constexpr double kDerivativeRelTol = 1e-5;
-constexpr double kFiniteDifferenceStep = 1e-6;  // relative to max(1, |x|)
-// One RK4 step per 20 ms interval against the kinematic model's 1 ms fourth-order steps over
-// the 1 s horizon: both integrate the same ODE, ~1e-8 m apart.
-constexpr double kModelPositionTol = 1e-6;  // m
-constexpr double kModelYawTol = 1e-7;       // rad
-// Speed and steer are exact in both; 1000 rounded 1 ms steps leave ~4e-11.
-constexpr double kModelLinearTol = 1e-9;  // m/s, rad
-// Bounds are honoured exactly (Ipopt projects its final iterate into the original bounds); the
-// plant's speed loop follows the request within rounding.
-constexpr double kBoundTol = 1e-9;
-// A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref (nmpc.h).
-constexpr double kStandstillTol = 0.05;  // m/s
-// Tracking: the kinematic plant with the NMPC's own model, references 1 s ahead on the path.
-// The circle is entered in its steady state, so the error is the one-iteration cap's residual
-// (measured 1.6 mm); in the lane change the terminal-pose cost cuts the S slightly (8 mm).
-// About 3x the measured values: a regression of the model, cost or warm start shows far above.
-constexpr double kCircleTrackingTol = 0.005;     // m
-constexpr double kLaneChangeTrackingTol = 0.02;  // m
-// Two wrappings of the same yaw differ by 2 pi in the last bits only.
-constexpr double kWrapTol = 1e-8;
-// The one-iteration plan's distance from the converged one on the settled circle: measured
-// 4.5 mm, about 3x (nmpc.h quotes 1.4 cm on the circle-then-slalom benchmark).
-constexpr double kSettledCapTol = 0.015;  // m
-
-constexpr double kSpeed = 26.0 / 3.6;  // m/s
-constexpr double kDt = 0.02;           // NMPC period, s
-constexpr double kLookahead = 1.0;     // reference this far ahead at V_ref, s
-constexpr auto kConstantSpeed = [](double) { return kSpeed; };
-
-using testing_path::ReferencePath;
-
-// Steady state of the NMPC's model on a circle of radius R: road-wheel angle and slip.
-std::pair<double, double> SteadyTurn(double radius) {
-  const NmpcParams p;
-  return testing_path::SteadyTurn(p.wheelbase_m, p.cg_to_rear_m, radius);
-}
-
-struct LoopResult {
-  double max_cte = 0.0;         // m
-  double max_speed = 0.0;       // plant, m/s
-  double max_steer_step = 0.0;  // |command - measured road wheel| per period, rad
-  std::vector<NmpcOutput> outputs;
-  std::vector<KinematicState> states;  // before each solve
-};
-
-// The NMPC at 50 Hz on the kinematic model (1 ms steps, its rate-limited actuator). The model's
-// speed loop v' = k (target - v) gets target = v + a / k, so it starts each period at the
-// requested acceleration a and reaches v + a dt (1 - k dt / 2): never above the plan's v_1.
-// `before_solve` sees each solve's inputs first (probes).
-LoopResult RunLoop(Nmpc* nmpc, const ReferencePath& path, KinematicState state,
-                   const std::function<double(double)>& v_ref, int steps,
-                   const std::function<Pose2(const Pose2&)>& wrap = nullptr,
-                   const std::function<void(const NmpcMeasurement&, const NmpcReference&)>&
-                       before_solve = nullptr) {
-  const KinematicModelParams plant;
-  LoopResult result;
-  std::size_t hint = 0;
-  for (int step = 0; step < steps; ++step) {
-    const double t = step * kDt;
-    hint = path.Closest(state.X_WV, hint);
-    result.max_cte = std::max(result.max_cte, std::abs(path.CrossTrack(state.X_WV, hint)));
-    NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
-    NmpcReference r{path.Reference(hint, v_ref(t) * kLookahead), v_ref(t)};
-    if (wrap) {
-      m.X_WV = wrap(m.X_WV);
-      r.X_WR = wrap(r.X_WR);
-    }
-    result.states.push_back(state);
-    if (before_solve) {
-      before_solve(m, r);
-    }
-    const NmpcOutput out = nmpc->Solve(m, r);
-    result.max_steer_step =
-        std::max(result.max_steer_step, std::abs(out.road_wheel_cmd - state.road_wheel));
-    const double target = state.speed + out.accel_cmd / plant.speed_gain;
-    for (int i = 0; i < 20; ++i) {
-      StepKinematic(plant, out.road_wheel_cmd, target, kDt / 20.0, &state);
-      result.max_speed = std::max(result.max_speed, state.speed);
-    }
-    result.outputs.push_back(out);
-  }
-  return result;
-}
-
-// The circle of radius 10 m (the benchmark's), entered in its steady state.
-struct Circle {
-  static constexpr double kRadius = 10.0;
-  ReferencePath path{[](double) { return 1.0 / kRadius; }, 200.0, {0.0, 0.0, 0.0}};
-  KinematicState Start() const {
-    const auto [delta, beta] = SteadyTurn(kRadius);
-    return {{0.0, 0.0, -beta}, kSpeed, delta};
-  }
-};
+using namespace testing_nmpc;
 
 // --- The TNLP -------------------------------------------------------------------------------
 
@@ -500,7 +406,7 @@ TEST(Nmpc, RealtimeDeadlineCapsTheSolve) {
   EXPECT_EQ(out.fallback, NmpcFallback::kNone);
 }
 
-TEST(Nmpc, IpoptCpuTimingIsBoundToTheStubs) {
+TEST(Nmpc, IpoptCpuTimeReadsZero) {
   // control/nmpc.cpp replaces Ipopt::CpuTime and Ipopt::SysTime (getrusage per timed task): the
   // CPU time of a solve, which libipopt sums from its own calls, is then exactly 0.
   NmpcParams params;
@@ -517,186 +423,6 @@ TEST(Nmpc, IpoptCpuTimingIsBoundToTheStubs) {
   ASSERT_EQ(app->Statistics()->IterationCount(), params.max_iterations);
   EXPECT_EQ(app->Statistics()->TotalCpuTime(), 0.0);
   EXPECT_GT(app->Statistics()->TotalWallclockTime(), 0.0);
-}
-
-TEST(NmpcClosedLoop, TracksACircle) {
-  Nmpc nmpc{NmpcParams{}};
-  const Circle circle;
-  const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 500);
-  EXPECT_LE(r.max_cte, kCircleTrackingTol);
-  EXPECT_LE(r.max_speed, kSpeed + kBoundTol);
-  EXPECT_LE(r.max_steer_step, nmpc.params().max_steer_rate_radps * kDt + kBoundTol);
-  EXPECT_EQ(nmpc.stats().failed, 0);
-}
-
-TEST(NmpcClosedLoop, TracksALaneChange) {
-  // ~3.5 m to the left over 40 m after 30 m of straight: curvature kappa0 sin(2 pi s / 40) with
-  // kappa0 = 2 pi 3.5 / 40^2, well within the steering rate at 26 km/h (0.04 of 0.39 rad/s).
-  constexpr double kLength = 40.0;
-  constexpr double kOffset = 3.5;
-  const double kappa0 = 2.0 * std::numbers::pi * kOffset / (kLength * kLength);
-  const ReferencePath path(
-      [&](double s) {
-        return s > 30.0 && s < 30.0 + kLength
-                   ? kappa0 * std::sin(2.0 * std::numbers::pi * (s - 30.0) / kLength)
-                   : 0.0;
-      },
-      150.0, {0.0, 0.0, 0.0});
-  Nmpc nmpc{NmpcParams{}};
-  const LoopResult r = RunLoop(&nmpc, path, {{0.0, 0.0, 0.0}, kSpeed, 0.0}, kConstantSpeed, 600);
-  EXPECT_LE(r.max_cte, kLaneChangeTrackingTol);
-  EXPECT_NEAR(r.states.back().X_WV.y, path.back().y, kLaneChangeTrackingTol);
-  EXPECT_LE(r.max_speed, kSpeed + kBoundTol);
-  EXPECT_LE(r.max_steer_step, nmpc.params().max_steer_rate_radps * kDt + kBoundTol);
-  EXPECT_EQ(nmpc.stats().failed, 0);
-}
-
-TEST(NmpcClosedLoop, YawWrappingDoesNotMatter) {
-  // The same drive with the measured and reference yaw wrapped to (-pi, pi]: over two laps of
-  // the circle the wrapped yaw jumps twice.
-  const Circle circle;
-  Nmpc continuous{NmpcParams{}};
-  Nmpc wrapped{NmpcParams{}};
-  const LoopResult a = RunLoop(&continuous, circle.path, circle.Start(), kConstantSpeed, 1000);
-  const LoopResult b =
-      RunLoop(&wrapped, circle.path, circle.Start(), kConstantSpeed, 1000, [](const Pose2& p) {
-        return Pose2{p.x, p.y, std::remainder(p.yaw, 2.0 * std::numbers::pi)};
-      });
-  ASSERT_GT(a.states.back().X_WV.yaw, 4.0 * std::numbers::pi);
-  for (std::size_t i = 0; i < a.outputs.size(); ++i) {
-    ASSERT_NEAR(a.outputs[i].road_wheel_cmd, b.outputs[i].road_wheel_cmd, kWrapTol) << i;
-    ASSERT_NEAR(a.outputs[i].accel_cmd, b.outputs[i].accel_cmd, kWrapTol) << i;
-  }
-}
-
-TEST(NmpcClosedLoop, SameInputsGiveBitIdenticalCommands) {
-  const Circle circle;
-  const auto run = [&] {
-    Nmpc nmpc{NmpcParams{}};
-    LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100);
-    // The fallback chain and a cold restart are part of the sequence.
-    nmpc.ForceFailures(4);
-    const LoopResult tail = RunLoop(&nmpc, circle.path, r.states.back(), kConstantSpeed, 40);
-    r.outputs.insert(r.outputs.end(), tail.outputs.begin(), tail.outputs.end());
-    return r.outputs;
-  };
-  const std::vector<NmpcOutput> a = run();
-  const std::vector<NmpcOutput> b = run();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].road_wheel_cmd, b[i].road_wheel_cmd) << i;
-    EXPECT_EQ(a[i].accel_cmd, b[i].accel_cmd) << i;
-    EXPECT_EQ(a[i].status, b[i].status) << i;
-    EXPECT_EQ(a[i].fallback, b[i].fallback) << i;
-    EXPECT_EQ(a[i].iterations, b[i].iterations) << i;
-    ASSERT_EQ(a[i].path.size(), b[i].path.size());
-    for (std::size_t k = 0; k < a[i].path.size(); ++k) {
-      EXPECT_EQ(a[i].path[k].x, b[i].path[k].x);
-      EXPECT_EQ(a[i].path[k].y, b[i].path[k].y);
-      EXPECT_EQ(a[i].path[k].yaw, b[i].path[k].yaw);
-    }
-  }
-}
-
-// --- The converged probe -------------------------------------------------------------------
-
-void ExpectBitIdentical(const NmpcOutput& a, const NmpcOutput& b, std::size_t i) {
-  EXPECT_EQ(a.road_wheel_cmd, b.road_wheel_cmd) << i;
-  EXPECT_EQ(a.accel_cmd, b.accel_cmd) << i;
-  EXPECT_EQ(a.status, b.status) << i;
-  EXPECT_EQ(a.fallback, b.fallback) << i;
-  EXPECT_EQ(a.iterations, b.iterations) << i;
-  ASSERT_EQ(a.path.size(), b.path.size()) << i;
-  for (std::size_t k = 0; k < a.path.size(); ++k) {
-    EXPECT_EQ(a.path[k].x, b.path[k].x) << i;
-    EXPECT_EQ(a.path[k].y, b.path[k].y) << i;
-    EXPECT_EQ(a.path[k].yaw, b.path[k].yaw) << i;
-  }
-}
-
-double MaxPathDistance(const NmpcOutput& a, const NmpcOutput& b) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < std::min(a.path.size(), b.path.size()); ++k) {
-    worst = std::max(worst, std::hypot(a.path[k].x - b.path[k].x, a.path[k].y - b.path[k].y));
-  }
-  return worst;
-}
-
-TEST(NmpcProbe, LeavesTheControllerBitIdentical) {
-  // The closed-loop circle, then the fallback chain and a cold restart: one controller probed
-  // (to convergence) before every solve, one never.
-  const Circle circle;
-  int probes = 0;
-  const auto run = [&](bool probe) {
-    Nmpc nmpc{NmpcParams{}};
-    const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
-      if (probe) {
-        nmpc.ProbeConverged(m, r, 50);
-        ++probes;
-      }
-    };
-    LoopResult r =
-        RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
-    nmpc.ForceFailures(4);
-    const LoopResult tail =
-        RunLoop(&nmpc, circle.path, r.states.back(), kConstantSpeed, 40, nullptr, before);
-    r.outputs.insert(r.outputs.end(), tail.outputs.begin(), tail.outputs.end());
-    return std::pair(r.outputs, nmpc.stats());
-  };
-  const auto [plain, plain_stats] = run(false);
-  const auto [probed, probed_stats] = run(true);
-  ASSERT_EQ(probes, 140);
-  ASSERT_EQ(plain.size(), probed.size());
-  for (std::size_t i = 0; i < plain.size(); ++i) {
-    ExpectBitIdentical(plain[i], probed[i], i);
-  }
-  EXPECT_EQ(plain_stats.solves, probed_stats.solves);
-  EXPECT_EQ(plain_stats.converged, probed_stats.converged);
-  EXPECT_EQ(plain_stats.capped, probed_stats.capped);
-  EXPECT_EQ(plain_stats.failed, probed_stats.failed);
-  EXPECT_EQ(plain_stats.shifted_plan, probed_stats.shifted_plan);
-  EXPECT_EQ(plain_stats.safe_tracker, probed_stats.safe_tracker);
-  EXPECT_EQ(plain_stats.cold_starts, probed_stats.cold_starts);
-  EXPECT_EQ(plain_stats.iterations, probed_stats.iterations);
-  EXPECT_EQ(plain_stats.max_iterations_seen, probed_stats.max_iterations_seen);
-}
-
-TEST(NmpcProbe, AtTheControllersCapReproducesTheNextSolve) {
-  // The probe's start is the next solve's: with that solve's own cap (cold first, then warm) it
-  // takes the same steps, bit for bit, in its fresh application.
-  const Circle circle;
-  const NmpcParams params;
-  Nmpc nmpc{params};
-  std::vector<NmpcOutput> probes;
-  const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
-    const bool cold = probes.empty();
-    probes.push_back(
-        nmpc.ProbeConverged(m, r, cold ? params.cold_max_iterations : params.max_iterations));
-  };
-  const LoopResult r =
-      RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
-  ASSERT_EQ(probes.size(), r.outputs.size());
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    ExpectBitIdentical(probes[i], r.outputs[i], i);
-  }
-}
-
-TEST(NmpcProbe, ConvergesWhereTheCappedPlansSettle) {
-  // In the circle's steady state every problem is the last one rotated, so the capped plans
-  // settle on the converged one; the probe must converge there.
-  const Circle circle;
-  Nmpc nmpc{NmpcParams{}};
-  const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 500);
-  KinematicState state = r.states.back();
-  const std::size_t hint = circle.path.Closest(state.X_WV, 0);
-  const NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
-  const NmpcReference ref{circle.path.Reference(hint, kSpeed * kLookahead), kSpeed};
-  const NmpcOutput probe = nmpc.ProbeConverged(m, ref, 50);
-  const NmpcOutput capped = nmpc.Solve(m, ref);
-  ASSERT_EQ(probe.status, NmpcStatus::kConverged);
-  ASSERT_EQ(capped.status, NmpcStatus::kCapped);
-  EXPECT_GT(probe.iterations, capped.iterations);
-  EXPECT_LE(MaxPathDistance(probe, capped), kSettledCapTol);
 }
 
 }  // namespace
