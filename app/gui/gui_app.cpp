@@ -94,10 +94,16 @@ void GuiApp::SetTrack(const physics::Track& track) {
   ++track_version_;
 }
 
+void GuiApp::KeepHumanDrive() {
+  if (live_ && live_->human() && !live_->saved() && live_->time() > 0.0)
+    SaveLive();
+}
+
 bool GuiApp::Start() {
   // the form first, then the command line's own --set, as `teleopsim run` layers them
   std::vector<std::string> sets = form_.Sets();
   sets.insert(sets.end(), options_.sets.begin(), options_.sets.end());
+  KeepHumanDrive();
   try {
     auto session =
         std::make_unique<LiveSession>(ResolveWithVehicle(BuildSchema(), options_.scenario, sets));
@@ -156,6 +162,7 @@ std::optional<std::filesystem::path> GuiApp::SaveLive() {
 }
 
 bool GuiApp::Open(const std::filesystem::path& dir) {
+  KeepHumanDrive();
   try {
     replay_ = std::make_unique<ReplaySession>(dir);
   } catch (const std::exception& e) {

@@ -103,6 +103,8 @@ class GuiApp {
 
  private:
   void Say(std::string text, bool error);
+  // a human drive under way is saved before a restart or a replay replaces it
+  void KeepHumanDrive();
   // runs one stepping call of the live run; an exception ends the run with its message shown
   void Guarded(const std::function<void()>& step);
   // the view options applied to a scene; `human`: a human mode (the operator's view applies)

@@ -126,6 +126,14 @@ TEST_F(GuiAppTest, InHumanSrptTheKeysSteerTheReferenceOutline) {
   for (int n = 0; n < 60; ++n)
     Frame(&app);
   EXPECT_DOUBLE_EQ(app.human_steer(), 0.0);
+  // a restart keeps the drive so far: it is saved before the new run replaces it
+  GuiApp other = MakeApp("human-direct");
+  ASSERT_TRUE(other.Start());
+  for (int n = 0; n < 30; ++n)
+    Frame(&other, {.right = true});
+  ASSERT_TRUE(other.Start());
+  ASSERT_TRUE(other.last_saved());
+  EXPECT_TRUE(std::filesystem::exists(*other.last_saved() / "human_input.csv"));
   // the operator's view puts the car where the person sees it: the delayed frame
   app.view().operator_view = true;
   scene = Frame(&app);
