@@ -112,6 +112,9 @@ class ClosedLoop {
     end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
     steps_ = std::lround(settings_.max_time_s / settings_.dt);
+    steps_per_second_ = std::lround(1.0 / settings_.dt);
+    operator_rate_ = std::lround(settings_.operator_rate_hz);
+    record_every_ = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * settings_.dt)));
     csv_ = kTimeseriesHeader;
     nmpc_csv_ = kNmpcHeader;
     human_csv_ = kHumanInputHeader;
@@ -209,7 +212,9 @@ class ClosedLoop {
   const double gain_;
   double end_s_ = 0.0;
   long steps_ = 0;  // the max_time_s budget
-  long n_ = 0;      // plant steps taken
+  // the integer schedule: plant steps per second, operator ticks per second, steps per row
+  long steps_per_second_ = 0, operator_rate_ = 0, record_every_ = 0;
+  long n_ = 0;  // plant steps taken
   long operator_tick_ = 0;
   bool done_ = false;
   bool finished_ = false;
@@ -456,9 +461,7 @@ bool ClosedLoop::Step() {
   if (profile_)
     phase_start_ = Clock::now();
   // the 30 Hz blocks run at steps round(k / rate), an exact integer schedule
-  const long steps_per_second = std::lround(1.0 / dt);
-  const long rate = std::lround(settings_.operator_rate_hz);
-  if (n == (operator_tick_ * steps_per_second * 2 + rate) / (2 * rate)) {
+  if (n == (operator_tick_ * steps_per_second_ * 2 + operator_rate_) / (2 * operator_rate_)) {
     ++operator_tick_;
     // sense: the vehicle's 30 Hz state sampler
     downlink_.Send(Frame(), t);
@@ -485,8 +488,7 @@ bool ClosedLoop::Step() {
   const VehicleState& after = vehicle_.state();
   const physics::TrackProjection proj = Project();
   s_hint_ = proj.s;
-  const auto record_every = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * dt)));
-  if ((n + 1) % record_every == 0)
+  if ((n + 1) % record_every_ == 0)
     Record(after.t, proj);
   EmitFrames(proj);
   const int resets_before = resets_;

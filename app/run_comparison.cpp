@@ -22,13 +22,6 @@ RegionMetrics MetricsFrom(const nlohmann::json& j) {
   return m;
 }
 
-std::string Label(const RunSummary& r) {
-  char text[128];
-  std::snprintf(text, sizeof text, "%s %g km/h s%llu", r.mode.c_str(), r.speed_kmh,
-                static_cast<unsigned long long>(r.seed));
-  return text;
-}
-
 std::string Cell(const RegionMetrics& m) {
   char text[64];
   std::snprintf(text, sizeof text, "%.3f m, %.1f s%s", m.rms_cte_m, m.time_s, m.reset ? " R" : "");
@@ -49,6 +42,13 @@ void RequireSameRegions(const std::vector<RunSummary>& runs) {
 }
 
 }  // namespace
+
+std::string RunLabel(const RunSummary& r) {
+  char text[128];
+  std::snprintf(text, sizeof text, "%s %g km/h s%llu", r.mode.c_str(), r.speed_kmh,
+                static_cast<unsigned long long>(r.seed));
+  return text;
+}
 
 RunSummary ReadRunSummary(const std::filesystem::path& dir) {
   const std::filesystem::path file = dir / "summary.json";
@@ -82,7 +82,7 @@ std::string ComparisonTable(const std::vector<RunSummary>& runs) {
   std::string out = "| region |";
   std::string rule = "|---|";
   for (const RunSummary& r : runs) {
-    out.append(" ").append(Label(r)).append(" |");
+    out.append(" ").append(RunLabel(r)).append(" |");
     rule.append("---|");
   }
   out.append("\n").append(rule).append("\n");

@@ -26,6 +26,9 @@ struct RunSummary {
 // Throws std::runtime_error naming the file when summary.json is missing or malformed.
 RunSummary ReadRunSummary(const std::filesystem::path& dir);
 
+// "mode V_ref km/h sSEED", the run's name in tables.
+std::string RunLabel(const RunSummary& run);
+
 // A Markdown table: one row per region and the lap, one column per run, each cell the RMS
 // cross-track error and completion time ("R" for a region that ended in a reset). Throws
 // std::runtime_error when the runs are on different tracks (their regions differ).

@@ -221,12 +221,8 @@ void GuiApp::ComparePanel() {
   if (!ImGui::BeginTable("##compare", columns, kFlags))
     return;
   ImGui::TableSetupColumn("RMS cte m / time s");
-  for (const RunSummary& r : compared_) {
-    char label[96];
-    std::snprintf(label, sizeof label, "%s %g s%llu", r.mode.c_str(), r.speed_kmh,
-                  static_cast<unsigned long long>(r.seed));
-    ImGui::TableSetupColumn(label);
-  }
+  for (const RunSummary& r : compared_)
+    ImGui::TableSetupColumn(RunLabel(r).c_str());
   ImGui::TableHeadersRow();
   const std::size_t regions = compared_.front().regions.size();
   for (std::size_t i = 0; i <= regions; ++i) {

@@ -23,7 +23,7 @@ bool LiveSession::StepOnce() {
   const bool more = run_->Step();
   // the plots' grid is coarser than the plant step: sample only when a point is due
   const double t = run_->time();
-  if (plots_.empty() || t >= plots_.points().back().t + 1.0 / PlotHistory::kRate_hz - 1e-9) {
+  if (plots_.Due(t)) {
     latest_ = run_->Sample();
     const std::vector<double>& solves = run_->solve_ms();
     plots_.Add(latest_, solves.empty() ? std::nullopt : std::optional(solves.back()));

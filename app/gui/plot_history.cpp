@@ -9,11 +9,14 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kKmh = 3.6;
 }  // namespace
 
+bool PlotHistory::Due(double t) const {
+  return points_.empty() || t >= points_.back().t + 1.0 / kRate_hz - 1e-9;
+}
+
 void PlotHistory::Add(const FrameSample& sample, std::optional<double> solve_ms) {
-  constexpr double kStep_s = 1.0 / kRate_hz;
   if (!points_.empty() && sample.t < points_.back().t)
     points_.clear();
-  if (!points_.empty() && sample.t < points_.back().t + kStep_s - 1e-9)
+  if (!Due(sample.t))
     return;
   Point p;
   p.t = sample.t;

@@ -32,6 +32,8 @@ class PlotHistory {
   // solve time (ms) or nullopt when the mode has no NMPC.
   void Add(const FrameSample& sample, std::optional<double> solve_ms);
   void Clear() { points_.clear(); }
+  // Whether a sample at t would be added (the next grid point is due, or the history is empty).
+  bool Due(double t) const;
 
   bool empty() const { return points_.empty(); }
   const std::deque<Point>& points() const { return points_; }
