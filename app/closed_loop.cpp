@@ -34,6 +34,7 @@ using physics::VehicleState;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kKmh = 1.0 / 3.6;
 constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
+constexpr double kStallGainM = 0.5;  // m of track a car must gain within reset.stall_time_s
 // a message due at this step's time counts as arrived despite the rounding of t_send + delay
 constexpr double kArrivalSlack = 1e-9;  // s
 
@@ -175,7 +176,8 @@ class ClosedLoop {
   void SendCommand(const Command& command, double t);
   // the vehicle controller: steering-wheel angle and acceleration request for this step
   physics::VehicleCommand ControlVehicle(const Command& command, double t);
-  void RecordSolve(double t, const control::NmpcOutput& solve);
+  void RecordSolve(double t, const control::NmpcOutput& solve,
+                   const control::NmpcMeasurement& measured);
   void Record(double t, const physics::TrackProjection& proj);
   physics::TrackProjection Project() const;
   FrameSample MakeSample(double t, const physics::TrackProjection& proj) const;
@@ -183,7 +185,7 @@ class ClosedLoop {
   // with --profile, adds the time since the previous lap to `phase`
   void Lap(int phase);
   // returns false when the run is over
-  bool CheckRegions(const physics::TrackProjection& proj);
+  bool CheckRegions(const physics::TrackProjection& proj, double t);
 
   using Clock = std::chrono::steady_clock;
 
@@ -221,6 +223,9 @@ class ClosedLoop {
   Clock::time_point wall_start_, phase_start_;
 
   double s_hint_ = 0.0;
+  // the stall rule: the furthest arc length reached and when it was last passed by kStallGainM
+  double progress_s_ = 0.0;
+  double progress_t_ = 0.0;
   int furthest_region_ = 0;
   std::vector<Accumulator> accumulators_;
   std::vector<bool> region_reset_;
@@ -243,6 +248,8 @@ void ClosedLoop::PlaceCar(double s) {
   const physics::CenterlinePoint c = track_.At(s);
   vehicle_.Reset({.p_W = c.p_W, .yaw = c.heading, .speed = v_ref_});
   s_hint_ = s;
+  progress_s_ = s;
+  progress_t_ = vehicle_.state().t;
   // flush in-flight messages, then prime both links as at a run start
   downlink_.Flush();
   uplink_.Flush();
@@ -321,23 +328,25 @@ physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, doubl
     }
     const control::SrptController::Output out = srpt_->Step(state, command);
     if (out.solve != nullptr)
-      RecordSolve(t, *out.solve);
+      RecordSolve(t, *out.solve, srpt_->measurement());
     return {out.road_wheel_cmd * params_.steering.ratio, out.accel_cmd};
   }
   return {command.road_wheel * params_.steering.ratio,
           speed_controller_.Step(command.v_ref, state.v_B.x(), settings_.dt)};
 }
 
-void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve) {
+void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve,
+                             const control::NmpcMeasurement& measured) {
   static constexpr const char* kStatus[] = {"converged", "capped", "failed"};
   static constexpr const char* kFallback[] = {"none", "shifted_plan", "safe_tracker", "cold_start"};
   solve_ms_.push_back(solve.solve_ms);
   nmpc_path_ = solve.path;
-  char head[160];
-  std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,", t,
+  char head[224];
+  std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,%.5f,%.5f,%.4f,", t,
                 kStatus[static_cast<int>(solve.status)], solve.iterations,
                 kFallback[static_cast<int>(solve.fallback)], solve.solve_ms, solve.road_wheel_cmd,
-                solve.accel_cmd);
+                solve.accel_cmd, measured.yaw_rate_offset, measured.lateral_velocity,
+                measured.lateral_capacity);
   nmpc_csv_ += head;
   // the predicted path as x:y pairs, one field
   char pair[48];
@@ -426,10 +435,16 @@ void ClosedLoop::Lap(int phase) {
   phase_start_ = now;
 }
 
-bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj) {
+bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, double t) {
   const int region = track_.RegionAt(proj.s);
   const int last = static_cast<int>(track_.regions().size()) - 1;
-  const bool lost = std::abs(proj.lateral_m) > settings_.lost_cte_m;
+  if (proj.s > progress_s_ + kStallGainM) {
+    progress_s_ = proj.s;
+    progress_t_ = t;
+  }
+  // a car that stopped making progress is as lost as one off the track: its region ends
+  const bool stalled = settings_.stall_time_s > 0.0 && t - progress_t_ > settings_.stall_time_s;
+  const bool lost = std::abs(proj.lateral_m) > settings_.lost_cte_m || stalled;
   int next = -1;  // the region to restart the car at, if any
   if (region > furthest_region_ || lost) {
     // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
@@ -492,7 +507,7 @@ bool ClosedLoop::Step() {
     Record(after.t, proj);
   EmitFrames(proj);
   const int resets_before = resets_;
-  const bool more = CheckRegions(proj);
+  const bool more = CheckRegions(proj, after.t);
   // a step that ended in a reset counts for no region: the car has been moved
   if (resets_ == resets_before) {
     const int region = track_.RegionAt(proj.s);

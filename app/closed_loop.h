@@ -49,7 +49,8 @@ struct RunResult {
 
 // nmpc.csv: per solve, then the predicted path as x:y pairs separated by ';'.
 inline constexpr const char* kNmpcHeader =
-    "t,status,iters,fallback,solve_ms,road_wheel_cmd,accel_cmd,path\n";
+    "t,status,iters,fallback,solve_ms,road_wheel_cmd,accel_cmd,yaw_rate_offset,"
+    "lateral_velocity_offset,lateral_capacity,path\n";
 
 // What a video frame shows of the loop at one instant (app/scene_builder turns it into a
 // render::FrameScene); the same struct is read back from a run's timeseries.csv to re-render.

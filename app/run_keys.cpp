@@ -46,6 +46,9 @@ const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
     {"w_speed", &NmpcParams::w_speed, "s/m^2", 0.0, 1e6, false, "stage speed minus V_ref"},
     {"tol", &NmpcParams::tol, "", 0.0, 1.0, true, "Ipopt tol"},
     {"acceptable_tol", &NmpcParams::acceptable_tol, "", 0.0, 1.0, true, "Ipopt acceptable_tol"},
+    {"step_tol", &NmpcParams::step_tol, "", 0.0, 10.0, false,
+     "a warm solve stops once a Newton step changed no variable by more (m, rad, m/s, rad/s, "
+     "m/s^2); 0 = off"},
     {"realtime_deadline_ms", &NmpcParams::realtime_deadline_ms, "ms", 0.0, 1000.0, false,
      "wall-clock budget per solve; 0 = off (experiments: the iteration cap only)"},
     {"safe_speed_mps", &NmpcParams::safe_speed_mps, "m/s", 0.0, 20.0, false,
@@ -65,7 +68,7 @@ struct NmpcIntKey {
 const std::initializer_list<NmpcIntKey> kNmpcInts = {
     {"intervals", &NmpcParams::intervals, 2, 500, "shooting intervals (paper 50)"},
     {"max_iterations", &NmpcParams::max_iterations, 1, 1000,
-     "Ipopt iteration cap of a warm solve: the compute budget"},
+     "Ipopt iteration cap of a warm solve: the compute budget, with nmpc.step_tol"},
     {"cold_max_iterations", &NmpcParams::cold_max_iterations, 1, 1000,
      "Ipopt iteration cap of a cold solve"},
     {"max_consecutive_failures", &NmpcParams::max_consecutive_failures, 1, 100,
@@ -84,6 +87,8 @@ const std::initializer_list<FloatKey<RunSettings>> kRunFloats = {
      "a region past this heading error is reset at its end"},
     {"reset.lost_cte_m", &RunSettings::lost_cte_m, "m", 0.0, 100.0, true,
      "past this the car is lost: its region ends at once"},
+    {"reset.stall_time_s", &RunSettings::stall_time_s, "s", 0.0, 3600.0, false,
+     "a car that gains less than 0.5 m of track this long is lost too; 0 = off"},
     {"decider.horizon_s", &RunSettings::decider_horizon_s, "s", 0.0, 5.0, true,
      "dt_H of the reference-pose decider: L_ind = V tau + max(V dt_H, lF)"},
 };
@@ -170,6 +175,25 @@ void AddRunKeys(ConfigSchema& schema) {
               .type = ConfigType::kBool,
               .default_value = d.srpt.estimate_disturbance,
               .help = "feed measured yaw-rate and lateral-velocity offsets to the NMPC model"});
+  schema.Add({.name = "nmpc.estimate_grip",
+              .type = ConfigType::kBool,
+              .default_value = d.srpt.estimator.estimate_capacity,
+              .help = "limit the NMPC model's lateral acceleration by a capacity estimated from "
+                      "the car's own yaw rate against its steering (friction)"});
+  schema.Add({.name = "nmpc.nominal_lateral_capacity_mps2",
+              .type = ConfigType::kFloat,
+              .default_value = d.srpt.estimator.nominal_capacity_mps2,
+              .unit = "m/s^2",
+              .min = 1.5,
+              .max = 30.0,
+              .help = "dry-road lateral-acceleration capacity the estimate starts from"});
+  schema.Add({.name = "nmpc.grip_recover_time_s",
+              .type = ConfigType::kFloat,
+              .default_value = d.srpt.estimator.capacity_recover_time_s,
+              .unit = "s",
+              .min = 0.01,
+              .max = 100.0,
+              .help = "time constant of the capacity estimate's return to the dry value"});
   schema.Add({.name = "nmpc.estimator_time_constant_s",
               .type = ConfigType::kFloat,
               .default_value = d.srpt.estimator.time_constant_s,
@@ -207,6 +231,9 @@ RunSettings RunSettingsFrom(const Config& config) {
   }
   s.srpt.estimate_disturbance = config.GetBool("nmpc.estimate_disturbance");
   s.srpt.estimator.time_constant_s = config.GetFloat("nmpc.estimator_time_constant_s");
+  s.srpt.estimator.estimate_capacity = config.GetBool("nmpc.estimate_grip");
+  s.srpt.estimator.nominal_capacity_mps2 = config.GetFloat("nmpc.nominal_lateral_capacity_mps2");
+  s.srpt.estimator.capacity_recover_time_s = config.GetFloat("nmpc.grip_recover_time_s");
   return s;
 }
 

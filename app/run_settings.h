@@ -73,8 +73,9 @@ struct RunSettings {
   control::NmpcInputLog* nmpc_input_log = nullptr;
   double reset_cte_m = 2.5;  // a region past this is reset at its end
   double reset_heading_deg = 60.0;
-  double lost_cte_m = 8.0;  // past this the region ends at once
-  double end_s = -1.0;      // < 0: the whole track; else stop at this arc length (tuning)
+  double lost_cte_m = 8.0;     // past this the region ends at once
+  double stall_time_s = 10.0;  // no kStallGainM of progress for this long: lost too; 0 = off
+  double end_s = -1.0;         // < 0: the whole track; else stop at this arc length (tuning)
 };
 
 }  // namespace teleopsim::app

@@ -41,7 +41,7 @@ void SetOption(Ipopt::OptionsList& options, const std::string& name, int value) 
   }
 }
 
-NmpcStatus Classify(Ipopt::ApplicationReturnStatus status, bool deadline_hit) {
+NmpcStatus Classify(Ipopt::ApplicationReturnStatus status, bool budget_stop) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level:
@@ -49,8 +49,9 @@ NmpcStatus Classify(Ipopt::ApplicationReturnStatus status, bool deadline_hit) {
     case Ipopt::Maximum_Iterations_Exceeded:
       return NmpcStatus::kCapped;
     case Ipopt::User_Requested_Stop:
-      // Only our realtime deadline stops Ipopt: the same budget cut as the iteration cap.
-      return deadline_hit ? NmpcStatus::kCapped : NmpcStatus::kFailed;
+      // Only our budget rules stop Ipopt (the step tolerance, the realtime deadline): like the
+      // iteration cap they cut the solve short and use the iterate.
+      return budget_stop ? NmpcStatus::kCapped : NmpcStatus::kFailed;
     default:
       return NmpcStatus::kFailed;
   }
@@ -266,6 +267,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                     std::chrono::duration<double, std::milli>(s.params.realtime_deadline_ms))
           : std::chrono::steady_clock::time_point::max());
+  problem.set_step_tolerance(warm ? s.params.step_tol : 0.0);
   problem.set_fail_evaluations(s.forced_failures > 0);
   s.forced_failures = std::max(0, s.forced_failures - 1);
 
@@ -275,7 +277,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
   problem.set_fail_evaluations(false);
 
   NmpcOutput out;
-  out.status = Classify(ipopt_status, problem.deadline_hit());
+  out.status = Classify(ipopt_status, problem.deadline_hit() || problem.settled());
   if (out.status != NmpcStatus::kFailed &&
       (!problem.has_solution() || !AllFinite(problem.solution().w))) {
     out.status = NmpcStatus::kFailed;
@@ -321,7 +323,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
 }
 
 NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                                int max_iterations) const {
+                                int max_iterations, double step_tol) const {
   if (max_iterations < 0) {
     throw std::invalid_argument("ProbeConverged: max_iterations >= 0");
   }
@@ -337,10 +339,11 @@ NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcRe
   PrepareStart(warm, s.plan, s.plan_age + 1, measurement, problem);
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.params);
   SetSolveOptions(*app->Options(), warm, max_iterations);
+  problem->set_step_tolerance(warm ? step_tol : 0.0);
   const Ipopt::ApplicationReturnStatus ipopt_status = app->OptimizeTNLP(tnlp);
 
   NmpcOutput out;
-  out.status = Classify(ipopt_status, false);
+  out.status = Classify(ipopt_status, problem->settled());
   if (out.status != NmpcStatus::kFailed &&
       (!problem->has_solution() || !AllFinite(problem->solution().w))) {
     out.status = NmpcStatus::kFailed;

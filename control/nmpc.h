@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -34,15 +35,19 @@ struct NmpcParams {
   double w_steer_rate = 10.0;  // steering rate, 1/((rad/s)^2 s)
   double w_accel = 0.5;        // acceleration, 1/((m/s^2)^2 s)
   double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)
-  // Solver: the iteration caps are the compute budget (deterministic, never wall time). One
-  // Newton step per sample from the shifted warm start (real-time-iteration style): measured
-  // (tools/bench/nmpc_bench.cpp, R 10 m circle then slalom at 26 km/h) 0.75 ms median, 0.85 ms
-  // p99, its plan within 1.4 cm of the converged one (cap 2: 1.3 ms, 6 mm; converging to tol
-  // takes 4-5 iterations, 2.2 ms). A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
-  int max_iterations = 1;             // warm solves
+  // Solver: the iteration caps and the step tolerance are the compute budget (deterministic,
+  // never wall time). Real-time iteration with a little more where it matters: a warm solve
+  // takes one Newton step from the shifted warm start and goes on (up to max_iterations) only
+  // while a step still moved some variable by more than step_tol (max norm, each variable in
+  // its own unit: m, rad, m/s, rad/s, m/s^2). Replay of a 26 km/h delay-srpt lap
+  // (tools/bench/nmpc_replay_bench.cpp): one step only, 88 % of plans within 5 cm of the
+  // converged one; this budget 96 % at the same median cost (~0.8 ms); cap 3, 98 % at 1.7 ms.
+  // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
+  int max_iterations = 4;             // warm solves
   int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
   double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
   double acceptable_tol = 1e-4;       // Ipopt acceptable_tol
+  double step_tol = 0.2;              // warm solves stop after a step of at most this; 0 off
   int max_consecutive_failures = 3;   // failed solves in a row before the safe tracker
   double realtime_deadline_ms = 0.0;  // wall-clock budget per solve, ms; 0 = off (experiments)
   // Safe tracker (fallback): pure pursuit to the reference point, gentle speed change.
@@ -57,6 +62,8 @@ struct NmpcMeasurement {
   double road_wheel = 0.0;        // road-wheel angle, rad
   double yaw_rate_offset = 0.0;   // estimated constant yaw-rate disturbance d_r, rad/s
   double lateral_velocity = 0.0;  // estimated constant lateral velocity d_vy (body frame), m/s
+  // estimated lateral-acceleration capacity a_max (friction), m/s^2; infinity: no limit
+  double lateral_capacity = std::numeric_limits<double>::infinity();
 };
 
 // The newest received reference (uplink message).
@@ -132,12 +139,13 @@ class Nmpc {
 
   // Benchmark and analysis hook: the problem the next Solve(measurement, reference) would solve,
   // from the same start (the shifted warm start, or the cold rollout when that solve would be
-  // cold), with the controller's options but up to `max_iterations` iterations (warm or cold),
-  // no realtime deadline and no forced failure. It uses an Ipopt application and problem of its
+  // cold), with the controller's options but up to `max_iterations` iterations (warm or cold)
+  // and the step tolerance `step_tol` (0: run to Ipopt's tolerance), no realtime deadline and
+  // no forced failure. It uses an Ipopt application and problem of its
   // own and changes nothing of the controller, so later solves are bit-identical to a run
   // without probes. The output's fallback is kNone; its path is empty when the probe fails.
   NmpcOutput ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                            int max_iterations) const;
+                            int max_iterations, double step_tol = 0.0) const;
 
   // Flushes the warm start and the failure count (vehicle reset); the next solve is cold.
   void Reset();

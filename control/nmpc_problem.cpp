@@ -8,6 +8,7 @@
 #include <limits>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "control/grip_limit.h"
 #include "control/nmpc_taylor.h"
 
 namespace teleopsim::control {
@@ -24,6 +25,7 @@ struct ModelConstants {
   double inv_wheelbase = 0.0;     // 1 / L, 1/m
   double yaw_rate_offset = 0.0;   // rad/s
   double lateral_velocity = 0.0;  // m/s
+  double inv_capacity = 0.0;      // 1 / lateral-acceleration capacity, s^2/m (0: unlimited)
 };
 
 template <typename T>
@@ -54,8 +56,18 @@ SteerGeometry<T> Geometry(const ModelConstants& c, const T& delta) {
 }
 
 // The rates at a heading `offset` from the interval's initial yaw, in the frame of that yaw.
+// The yaw rate of speed v on the steering geometry g, its lateral acceleration limited by the
+// capacity; inv_capacity_lat is 1 / the capacity left beside the longitudinal acceleration.
 template <typename T>
-PoseRate<T> Rate(const ModelConstants& c, const T& offset, const T& v, const SteerGeometry<T>& g) {
+T YawRate(const ModelConstants& c, const T& v, const SteerGeometry<T>& g,
+          const T& inv_capacity_lat) {
+  const T kinematic = v * g.curvature;
+  return kinematic * GripFactor(T(v * kinematic * inv_capacity_lat)) + c.yaw_rate_offset;
+}
+
+template <typename T>
+PoseRate<T> Rate(const ModelConstants& c, const T& offset, const T& v, const SteerGeometry<T>& g,
+                 const T& inv_capacity_lat) {
   using std::cos;
   using std::sin;
   const T cos_offset = cos(offset);
@@ -64,8 +76,7 @@ PoseRate<T> Rate(const ModelConstants& c, const T& offset, const T& v, const Ste
       v * (cos_offset * g.cos_slip - sin_offset * g.sin_slip) - c.lateral_velocity * sin_offset;
   const T y =
       v * (sin_offset * g.cos_slip + cos_offset * g.sin_slip) + c.lateral_velocity * cos_offset;
-  const T yaw_rate = v * g.curvature + c.yaw_rate_offset;
-  return {x, y, yaw_rate};
+  return {x, y, YawRate(c, v, g, inv_capacity_lat)};
 }
 
 // One RK4 step's pose increment in the frame of the interval's initial yaw. v and delta are
@@ -82,11 +93,14 @@ PoseRate<T> LocalIncrement(const ModelConstants& c, const T& v, const T& delta, 
   const SteerGeometry<T> g0 = Geometry(c, delta);
   const SteerGeometry<T> g_mid = Geometry(c, delta_mid);
   const SteerGeometry<T> g_end = Geometry(c, delta_end);
+  // a soft friction circle: braking or driving at the capacity leaves half of it sideways
+  const T accel_share = accel * c.inv_capacity;
+  const T inv_capacity_lat = c.inv_capacity * (1.0 + accel_share * accel_share);
   const PoseRate<T> k1{v * g0.cos_slip, v * g0.sin_slip + c.lateral_velocity,
-                       v * g0.curvature + c.yaw_rate_offset};
-  const PoseRate<T> k2 = Rate(c, T(0.5 * h * k1.yaw), v_mid, g_mid);
-  const PoseRate<T> k3 = Rate(c, T(0.5 * h * k2.yaw), v_mid, g_mid);
-  const PoseRate<T> k4 = Rate(c, T(h * k3.yaw), v_end, g_end);
+                       YawRate(c, v, g0, inv_capacity_lat)};
+  const PoseRate<T> k2 = Rate(c, T(0.5 * h * k1.yaw), v_mid, g_mid, inv_capacity_lat);
+  const PoseRate<T> k3 = Rate(c, T(0.5 * h * k2.yaw), v_mid, g_mid, inv_capacity_lat);
+  const PoseRate<T> k4 = Rate(c, T(h * k3.yaw), v_end, g_end, inv_capacity_lat);
   const double w = h / 6.0;
   const T dx = w * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x);
   const T dy = w * (k1.y + 2.0 * k2.y + 2.0 * k3.y + k4.y);
@@ -104,9 +118,13 @@ PoseRate<Taylor2> Taylor2Increment(const ModelConstants& c, const double* u) {
 }
 
 ModelConstants Constants(const NmpcParams& p, double dt, double yaw_rate_offset,
-                         double lateral_velocity) {
-  return {dt, p.cg_to_rear_m / p.wheelbase_m, 1.0 / p.wheelbase_m, yaw_rate_offset,
-          lateral_velocity};
+                         double lateral_velocity, double inv_capacity) {
+  return {dt,
+          p.cg_to_rear_m / p.wheelbase_m,
+          1.0 / p.wheelbase_m,
+          yaw_rate_offset,
+          lateral_velocity,
+          inv_capacity};
 }
 
 }  // namespace
@@ -131,13 +149,15 @@ void NmpcProblem::SetData(const NmpcMeasurement& measurement, const NmpcReferenc
          measurement.road_wheel};
   yaw_rate_offset_ = measurement.yaw_rate_offset;
   lateral_velocity_ = measurement.lateral_velocity;
+  inv_capacity_ = 1.0 / measurement.lateral_capacity;
   X_WR_ = reference.X_WR;
   v_ref_ = std::max(0.0, reference.v_ref);  // a negative limit would leave no feasible speed
   increments_valid_ = false;
 }
 
 NmpcProblem::State NmpcProblem::Step(const State& x, const Input& u) const {
-  const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
+  const ModelConstants c =
+      Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_, inv_capacity_);
   const PoseRate<double> local = LocalIncrement(c, x[kV], x[kDelta], u[0], u[1]);
   const double cos_yaw = std::cos(x[kYaw]);
   const double sin_yaw = std::sin(x[kYaw]);
@@ -233,7 +253,8 @@ void NmpcProblem::EvaluateIncrements(const double* w) {
   if (increments_valid_) {
     return;
   }
-  const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
+  const ModelConstants c =
+      Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_, inv_capacity_);
   for (int k = 0; k < n_; ++k) {
     const double* z = w + StateIndex(k) + kYaw;
     const PoseRate<Ad> local = AdIncrement(c, z + 1);
@@ -296,6 +317,7 @@ bool NmpcProblem::get_starting_point(Ipopt::Index, bool init_x, Ipopt::Number* x
                                      Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index,
                                      bool init_lambda, Ipopt::Number* lambda) {
   deadline_hit_ = false;
+  settled_ = false;
   iterations_ = 0;
   has_solution_ = false;
   if (init_x) {
@@ -462,7 +484,8 @@ bool NmpcProblem::eval_h(Ipopt::Index, const Ipopt::Number* x, bool new_x, Ipopt
     return false;
   }
   const NmpcParams& p = params_;
-  const ModelConstants c = Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_);
+  const ModelConstants c =
+      Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_, inv_capacity_);
   static_assert(kLocalArgs + 1 == kFree && Pair(kFree, 0) == kHessianPerInterval);
   double* v = values;
   for (int k = 0; k < n_; ++k) {
@@ -528,11 +551,16 @@ void NmpcProblem::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipo
 }
 
 bool NmpcProblem::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
-                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Index,
-                                        const Ipopt::IpoptData*,
+                                        Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                        Ipopt::Number d_norm, Ipopt::Number, Ipopt::Number,
+                                        Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
+  // d_norm is the step that led to this iterate; near the solution Newton's next is far smaller
+  if (iter >= 1 && d_norm <= step_tolerance_) {
+    settled_ = true;
+    return false;
+  }
   if (deadline_ != std::chrono::steady_clock::time_point::max() &&
       std::chrono::steady_clock::now() > deadline_) {
     deadline_hit_ = true;

@@ -29,7 +29,10 @@ struct NmpcIterate {
 // Model: kinematic single track at the CG with the estimated constant disturbances d_r, d_vy:
 //   tan(beta) = lR tan(delta) / L, cos(beta) = 1 / sqrt(1 + tan^2(beta)) (no atan: AutoDiff);
 //   X' = v cos(yaw + beta) - d_vy sin(yaw), Y' = v sin(yaw + beta) + d_vy cos(yaw),
-//   yaw' = v cos(beta) tan(delta) / L + d_r, v' = a, delta' = delta_rate.
+//   yaw' = v kappa GripFactor(v^2 kappa / a_lat) + d_r, kappa = cos(beta) tan(delta) / L,
+//   v' = a, delta' = delta_rate: the lateral acceleration saturates at the estimated capacity
+//   (grip_limit.h), a_lat = a_max / (1 + (a / a_max)^2) a soft friction circle; a_max = infinity
+//   is the plain kinematic model.
 //   F is one RK4 step per interval: v and delta are linear in time (exact); at the model's
 //   extremes (31 deg steer, full rate and acceleration, 26 km/h) the pose's local error is
 //   6e-10 m per interval where RK2 gives 2e-5 m (~1 mm over the horizon), for 4 model
@@ -101,6 +104,9 @@ class NmpcProblem final : public Ipopt::TNLP {
   // Realtime mode: the intermediate callback stops Ipopt past this instant (max(): never).
   void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
   bool deadline_hit() const { return deadline_hit_; }
+  // Stop once an iteration's primal step (max norm) is at most this (0: never).
+  void set_step_tolerance(double tolerance) { step_tolerance_ = tolerance; }
+  bool settled() const { return settled_; }
   // Ipopt iterations of the last solve.
   int iterations() const { return iterations_; }
   // Test hook: every evaluation reports failure, so Ipopt fails.
@@ -175,6 +181,7 @@ class NmpcProblem final : public Ipopt::TNLP {
   State x0_{};
   double yaw_rate_offset_ = 0.0;
   double lateral_velocity_ = 0.0;
+  double inv_capacity_ = 0.0;
   Pose2 X_WR_;
   double v_ref_ = 0.0;
 
@@ -185,6 +192,8 @@ class NmpcProblem final : public Ipopt::TNLP {
   NmpcIterate solution_;
   std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
   bool deadline_hit_ = false;
+  double step_tolerance_ = 0.0;
+  bool settled_ = false;
   int iterations_ = 0;
   bool has_solution_ = false;
   bool fail_evaluations_ = false;

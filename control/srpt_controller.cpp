@@ -34,13 +34,15 @@ SrptController::Output SrptController::Step(const physics::VehicleState& state,
   estimator_.Update(state.v_B.x(), state.v_B.y(), state.omega_B.z(), road_wheel, dt_);
   Output out;
   if (step_++ % steps_per_solve_ == 0) {
-    NmpcMeasurement m;
+    NmpcMeasurement& m = measurement_;
+    m = {};
     m.X_WV = {state.p_WB.x(), state.p_WB.y(), state.yaw};
     m.speed = state.v_B.x();
     m.road_wheel = road_wheel;
     if (params_.estimate_disturbance) {
       m.yaw_rate_offset = estimator_.yaw_rate_offset();
       m.lateral_velocity = estimator_.lateral_velocity_offset();
+      m.lateral_capacity = estimator_.lateral_capacity();
     }
     const NmpcReference reference{newest.X_WR, newest.v_ref};
     if (log_ != nullptr)

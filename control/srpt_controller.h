@@ -43,6 +43,8 @@ class SrptController {
   // flushes the warm start, the estimate and the held commands (a vehicle reset)
   void Reset();
   const NmpcStats& stats() const { return nmpc_.stats(); }
+  // what the last solve was given (the estimates included)
+  const NmpcMeasurement& measurement() const { return measurement_; }
   // test hook: the next `count` solves fail
   void ForceFailures(int count) { nmpc_.ForceFailures(count); }
   // benchmark hook: append every solve's inputs to `log` (nullptr: off)
@@ -55,6 +57,7 @@ class SrptController {
   long step_ = 0;
   Nmpc nmpc_;
   DisturbanceEstimator estimator_;
+  NmpcMeasurement measurement_;
   NmpcOutput last_;
   NmpcInputLog* log_ = nullptr;
 };

@@ -175,6 +175,25 @@ TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
   EXPECT_NE(r.nmpc_csv.find("safe_tracker"), std::string::npos);
 }
 
+TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
+  const Fixture f;
+  // V_ref 0.5 km/h: 0.5 m of track takes 3.6 s, longer than the stall time
+  RunSettings s = f.Settings("delay-lookahead", 0.5, 1);
+  s.stall_time_s = 2.0;
+  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
+  // every region ends stalled; the car is placed at the next start, after the last none is left
+  EXPECT_EQ(r.resets, static_cast<int>(r.regions.size()) - 1);
+  for (const RegionMetrics& region : r.regions)
+    EXPECT_TRUE(region.reset) << region.region;
+  EXPECT_LT(r.lap.time_s, 2.5 * static_cast<double>(r.regions.size()));
+  // the same crawl without the rule only ends at max_time_s
+  s.stall_time_s = 0.0;
+  s.max_time_s = 30.0;
+  const RunResult crawl = RunClosedLoop(f.track, f.vehicle, s, false);
+  EXPECT_EQ(crawl.resets, 0);
+  EXPECT_FALSE(crawl.finished);
+}
+
 TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
   const Fixture f;
   const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));

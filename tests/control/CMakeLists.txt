@@ -1,6 +1,7 @@
 teleopsim_add_test(control_test
   delay_test.cpp
   drivers_test.cpp
+  grip_test.cpp
   human_operator_test.cpp
   nmpc_closed_loop_test.cpp
   nmpc_test.cpp

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/grip_limit.h"
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc_problem.h"
@@ -48,11 +49,13 @@ class ProblemFixture : public ::testing::Test {
   void Randomise(unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // even seeds: a grip limit the random plans' lateral accelerations (up to ~10 m/s^2) reach
     problem_.SetData({{3.0 * u(rng), 2.0 * u(rng), u(rng)},
                       6.0 + u(rng),
                       0.3 * u(rng),
                       0.2 * u(rng),
-                      0.5 * u(rng)},
+                      0.5 * u(rng),
+                      seed % 2 == 0 ? 3.0 + u(rng) : std::numeric_limits<double>::infinity()},
                      {{8.0 + 2.0 * u(rng), 3.0 * u(rng), 2.0 * u(rng)}, 6.0});
     w_.assign(static_cast<std::size_t>(n_), 0.0);
     for (int k = 0; k <= problem_.intervals(); ++k) {
@@ -256,11 +259,39 @@ TEST(NmpcModel, DisturbancesEnterAsYawRateAndBodyLateralVelocity) {
   EXPECT_NEAR(x[NmpcProblem::kYaw], yaw, 1e-3);
 }
 
+TEST(NmpcModel, TheGripLimitCapsTheTurnAndSlowerTurnsTighter) {
+  // Constant inputs: the yaw rate is constant, so the interval's yaw change is exact.
+  const NmpcParams params;
+  NmpcProblem problem(params);
+  const double delta = 0.5;
+  const double tan_beta = params.cg_to_rear_m / params.wheelbase_m * std::tan(delta);
+  const double curvature =
+      std::tan(delta) / params.wheelbase_m / std::sqrt(1.0 + tan_beta * tan_beta);
+  const double capacity = 3.0;
+  double previous = 0.0;
+  for (double v : {9.0, 7.0, 5.0}) {
+    problem.SetData({{0.0, 0.0, 0.0}, v, delta, 0.0, 0.0, capacity}, {{}, 10.0});
+    const NmpcProblem::State x = problem.Step({0.0, 0.0, 0.0, v, delta}, {0.0, 0.0});
+    const double path_curvature = x[NmpcProblem::kYaw] / problem.dt() / v;
+    EXPECT_NEAR(path_curvature, curvature * GripFactor(v * v * curvature / capacity), 1e-12) << v;
+    EXPECT_LT(v * v * path_curvature, capacity) << v;  // never past the capacity
+    EXPECT_GT(path_curvature, previous) << v;          // less speed, a tighter turn
+    previous = path_curvature;
+  }
+  // braking at the capacity leaves half of it to turn
+  problem.SetData({{0.0, 0.0, 0.0}, 9.0, delta, 0.0, 0.0, capacity}, {{}, 10.0});
+  const double coasting = problem.Step({0.0, 0.0, 0.0, 9.0, delta}, {0.0, 0.0})[NmpcProblem::kYaw];
+  const double braking =
+      problem.Step({0.0, 0.0, 0.0, 9.0, delta}, {0.0, -capacity})[NmpcProblem::kYaw];
+  EXPECT_LT(braking, 0.6 * coasting);
+}
+
 // --- The controller ------------------------------------------------------------------------
 
 TEST(Nmpc, WarmStartNeedsFewerIterationsThanTheColdStart) {
   NmpcParams params;
   params.max_iterations = 50;  // converge every solve, so the counts compare
+  params.step_tol = 0.0;
   Nmpc nmpc(params);
   const Circle circle;
   const LoopResult r = RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 25);
@@ -404,6 +435,31 @@ TEST(Nmpc, RealtimeDeadlineCapsTheSolve) {
   EXPECT_EQ(out.status, NmpcStatus::kCapped);
   EXPECT_EQ(out.iterations, 0);
   EXPECT_EQ(out.fallback, NmpcFallback::kNone);
+}
+
+TEST(Nmpc, StepToleranceEndsAWarmSolveOnceItsStepIsSmall) {
+  // The same circle with a generous iteration cap, once run to Ipopt's tolerance and once with
+  // a step tolerance: the latter stops earlier, as capped, after at least one iteration.
+  NmpcParams params;
+  params.max_iterations = 20;
+  params.step_tol = 0.0;
+  Nmpc converging(params);
+  params.step_tol = 0.2;
+  Nmpc settling(params);
+  const Circle circle;
+  const LoopResult full = RunLoop(&converging, circle.path, circle.Start(), kConstantSpeed, 25);
+  const LoopResult cut = RunLoop(&settling, circle.path, circle.Start(), kConstantSpeed, 25);
+  int full_iterations = 0, cut_iterations = 0;
+  for (std::size_t i = 1; i < cut.outputs.size(); ++i) {
+    EXPECT_EQ(full.outputs[i].status, NmpcStatus::kConverged) << i;
+    EXPECT_EQ(cut.outputs[i].status, NmpcStatus::kCapped) << i;
+    EXPECT_GE(cut.outputs[i].iterations, 1) << i;
+    full_iterations += full.outputs[i].iterations;
+    cut_iterations += cut.outputs[i].iterations;
+  }
+  EXPECT_LT(cut_iterations, full_iterations);
+  EXPECT_EQ(cut.outputs.front().status, NmpcStatus::kConverged);  // a cold solve converges
+  EXPECT_LT(cut.max_cte, 0.1);
 }
 
 TEST(Nmpc, IpoptCpuTimeReadsZero) {

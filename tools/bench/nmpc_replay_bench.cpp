@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "app/closed_loop.h"
@@ -21,10 +23,25 @@ namespace {
 
 using namespace teleopsim;
 
+// The lap's configuration: the experiments' defaults, then TELEOPSIM_BENCH_SET's key=value
+// overrides (';'-separated, e.g. "nmpc.max_iterations=3;nmpc.step_tol=0.02") to measure
+// another budget with the same benchmark.
+std::vector<std::string> LapOverrides() {
+  std::vector<std::string> sets = {"run.mode=delay-srpt", "run.speed_kmh=26"};
+  const char* env = std::getenv("TELEOPSIM_BENCH_SET");
+  for (std::string_view rest = env != nullptr ? env : ""; !rest.empty();) {
+    const std::size_t end = std::min(rest.find(';'), rest.size());
+    if (end > 0)
+      sets.emplace_back(rest.substr(0, end));
+    rest.remove_prefix(std::min(end + 1, rest.size()));
+  }
+  return sets;
+}
+
 const control::NmpcInputLog& RecordedLap() {
   static const control::NmpcInputLog log = [] {
-    const app::Config config = app::ResolveWithVehicle(app::BuildSchema(), std::nullopt,
-                                                       {"run.mode=delay-srpt", "run.speed_kmh=26"});
+    const app::Config config =
+        app::ResolveWithVehicle(app::BuildSchema(), std::nullopt, LapOverrides());
     const physics::VehicleParams vehicle = app::VehicleParamsFrom(config);
     const physics::Track track = physics::Track::Load(config.GetPath("track.file"));
     control::NmpcInputLog recorded;
