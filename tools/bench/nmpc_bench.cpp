@@ -1,13 +1,14 @@
 // Cost of the on-board NMPC (DESIGN.md section 7) in a synthetic closed loop: the NMPC at 50 Hz
 // drives the kinematic model at 26 km/h for 20 s along a curvy path, references 1 s ahead: a
 // circle of R 10 m entered in its steady state, then a slalom at ~80 % of the steering rate.
-// Targets (experiment configuration): median <= 1.5 ms, p99 <= 6 ms, >= 99.5 % converged or
-// capped. Wall-clock figures only: nothing here feeds back into a result.
+// Targets (experiment configuration, arg cap 0): median <= 1.5 ms, p99 <= 6 ms, >= 99.5 %
+// converged or capped. Wall-clock figures only: nothing here feeds back into a result.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -68,6 +69,17 @@ struct Loop {
   double max_cte_m = 0.0;
 };
 
+// The budget of arg `cap`: 0 is the experiments' (the defaults: iteration cap and step
+// tolerance), N > 0 a plain cap of N iterations.
+NmpcParams Budget(std::int64_t cap) {
+  NmpcParams params;
+  if (cap > 0) {
+    params.max_iterations = static_cast<int>(cap);
+    params.step_tol = 0.0;
+  }
+  return params;
+}
+
 Loop RunLoop(const NmpcParams& params, bool with_shadow) {
   static const testing_path::ReferencePath path(Curvature, kSpeed * (kSolves * kDt + 2.0));
   const KinematicModelParams plant;
@@ -76,6 +88,7 @@ Loop RunLoop(const NmpcParams& params, bool with_shadow) {
   if (with_shadow) {
     NmpcParams converged = params;
     converged.max_iterations = 100;
+    converged.step_tol = 0.0;
     shadow.emplace(converged);
   }
   KinematicState state = SteadyStart();
@@ -115,10 +128,9 @@ Loop RunLoop(const NmpcParams& params, bool with_shadow) {
   return loop;
 }
 
-// Solve time per warm solve and iterations; arg = the iteration cap (max_iterations).
+// Solve time per warm solve and iterations; arg = the budget (Budget).
 void BM_NmpcClosedLoop(benchmark::State& state) {
-  NmpcParams params;
-  params.max_iterations = static_cast<int>(state.range(0));
+  const NmpcParams params = Budget(state.range(0));
   Loop all;
   for (auto _ : state) {
     const Loop loop = RunLoop(params, false);
@@ -147,6 +159,7 @@ void BM_NmpcClosedLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_NmpcClosedLoop)
     ->ArgName("cap")
+    ->Arg(0)
     ->Arg(1)
     ->Arg(2)
     ->Arg(3)
@@ -157,8 +170,7 @@ BENCHMARK(BM_NmpcClosedLoop)
 // The cap's price in plan quality: the capped plan against a converged one (cap 100) from the
 // same measurements and references, largest node distance per sample.
 void BM_NmpcCappedVsConverged(benchmark::State& state) {
-  NmpcParams params;
-  params.max_iterations = static_cast<int>(state.range(0));
+  const NmpcParams params = Budget(state.range(0));
   Loop loop;
   for (auto _ : state) {
     loop = RunLoop(params, true);
@@ -170,6 +182,7 @@ void BM_NmpcCappedVsConverged(benchmark::State& state) {
 }
 BENCHMARK(BM_NmpcCappedVsConverged)
     ->ArgName("cap")
+    ->Arg(0)
     ->Arg(1)
     ->Arg(2)
     ->Arg(3)
