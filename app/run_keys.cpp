@@ -194,6 +194,14 @@ void AddRunKeys(ConfigSchema& schema) {
               .min = 0.01,
               .max = 100.0,
               .help = "time constant of the capacity estimate's return to the dry value"});
+  schema.Add({.name = "nmpc.understeer_deg_per_g",
+              .type = ConfigType::kFloat,
+              .default_value = d.srpt.estimator.understeer_deg_per_g,
+              .unit = "deg/g",
+              .min = -10.0,
+              .max = 20.0,
+              .help = "the car's linear understeer at the road wheel, which the grip estimate "
+                      "does not count as saturation (teleopsim maneuver steady-circle)"});
   schema.Add({.name = "nmpc.estimator_time_constant_s",
               .type = ConfigType::kFloat,
               .default_value = d.srpt.estimator.time_constant_s,
@@ -234,6 +242,7 @@ RunSettings RunSettingsFrom(const Config& config) {
   s.srpt.estimator.estimate_capacity = config.GetBool("nmpc.estimate_grip");
   s.srpt.estimator.nominal_capacity_mps2 = config.GetFloat("nmpc.nominal_lateral_capacity_mps2");
   s.srpt.estimator.capacity_recover_time_s = config.GetFloat("nmpc.grip_recover_time_s");
+  s.srpt.estimator.understeer_deg_per_g = config.GetFloat("nmpc.understeer_deg_per_g");
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "control/grip_limit.h"
 
@@ -35,7 +36,8 @@ void DisturbanceEstimator::Reset() {
 void DisturbanceEstimator::UpdateCapacity(double speed, double yaw_rate, double road_wheel,
                                           double dt) {
   const double achieved = speed * yaw_rate;
-  const double delta = road_wheel - params_.understeer_radpmps2 * achieved;
+  constexpr double kRadPerDegPerG = std::numbers::pi / 180.0 / 9.81;
+  const double delta = road_wheel - params_.understeer_deg_per_g * kRadPerDegPerG * achieved;
   const double demand = speed * speed * KinematicsAt(params_, delta).curvature;
   const double observed = std::abs(demand) < params_.min_demand_mps2
                               ? params_.nominal_capacity_mps2

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <limits>
-#include <numbers>
 
 namespace teleopsim::control {
 
@@ -33,9 +32,9 @@ struct DisturbanceEstimatorParams {
   double min_capacity_mps2 = 1.5;  // floor of the estimate (mu ~0.15), m/s^2
   double capacity_drop_time_s = 0.2;
   double capacity_recover_time_s = 3.0;  // ~20 m at 26 km/h, longer than a low-mu turn's exit
-  // Road-wheel angle per lateral acceleration of the car's linear understeer, rad/(m/s^2)
-  // (2.5 deg/g, the steady-circle figure of the vehicle reference).
-  double understeer_radpmps2 = 2.5 * std::numbers::pi / 180.0 / 9.81;
+  // The car's linear understeer at the road wheel: the steady-circle figure of the vehicle
+  // reference (2.5 deg/g; `teleopsim maneuver steady-circle` measures the sedan at 2.49).
+  double understeer_deg_per_g = 2.5;
   double min_demand_mps2 = 1.0;  // below it the capacity is not observed
   // Achieving this share of the demand is still the linear range (understeer and compliance
   // scatter, yaw transients): only the shortfall beyond it is read as saturation.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,19 +39,30 @@ std::vector<std::string> LapOverrides() {
   return sets;
 }
 
-const control::NmpcInputLog& RecordedLap() {
-  static const control::NmpcInputLog log = [] {
+// Every solve's inputs and the track region the car was in.
+struct Lap {
+  control::NmpcInputLog log;
+  std::vector<std::string> region;  // per solve
+};
+
+const Lap& RecordedLap() {
+  static const Lap lap = [] {
     const app::Config config =
         app::ResolveWithVehicle(app::BuildSchema(), std::nullopt, LapOverrides());
     const physics::VehicleParams vehicle = app::VehicleParamsFrom(config);
     const physics::Track track = physics::Track::Load(config.GetPath("track.file"));
-    control::NmpcInputLog recorded;
+    Lap recorded;
     app::RunSettings settings = app::RunSettingsFrom(config);
-    settings.nmpc_input_log = &recorded;
+    settings.nmpc_input_log = &recorded.log;
     app::RunClosedLoop(track, vehicle, settings, false);
+    double s = 0.0;
+    for (const auto& [measurement, reference] : recorded.log.inputs) {
+      s = track.ProjectNear({measurement.X_WV.x, measurement.X_WV.y}, measurement.X_WV.yaw, s).s;
+      recorded.region.push_back(track.regions()[static_cast<std::size_t>(track.RegionAt(s))].name);
+    }
     return recorded;
   }();
-  return log;
+  return lap;
 }
 
 double Quantile(std::vector<double> v, double q) {
@@ -59,7 +71,7 @@ double Quantile(std::vector<double> v, double q) {
 }
 
 void BM_NmpcReplayLap(benchmark::State& state) {
-  const control::NmpcInputLog& lap = RecordedLap();
+  const control::NmpcInputLog& lap = RecordedLap().log;
   std::vector<double> ms;
   int converged = 0, capped = 0, failed = 0;
   for (auto _ : state) {
@@ -115,8 +127,10 @@ struct PathDiffs {
 // is reset, as SrptController is in the run, so no warm start spans the jump. Splits: solves
 // within 1 s of a placement or not, and whether the probe itself converged.
 void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
-  const control::NmpcInputLog& lap = RecordedLap();
+  const control::NmpcInputLog& lap = RecordedLap().log;
+  const std::vector<std::string>& region = RecordedLap().region;
   PathDiffs all, after_placement, steady, probe_converged, probe_not_converged;
+  std::map<std::string, PathDiffs> per_region;
   int probe_failed = 0;
   int placements = 0;
   for (auto _ : state) {
@@ -147,6 +161,7 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
                                            capped.path[k].y - probe.path[k].y));
       }
       all.m.push_back(worst);
+      per_region[region[i]].m.push_back(worst);
       (placed ? after_placement : steady).m.push_back(worst);
       (probe.status == control::NmpcStatus::kConverged ? probe_converged : probe_not_converged)
           .m.push_back(worst);
@@ -159,6 +174,9 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
   steady.Report(state, "steady");
   probe_converged.Report(state, "probe_conv");
   probe_not_converged.Report(state, "probe_notconv");
+  for (const auto& [name, diffs] : per_region) {
+    diffs.Report(state, "region" + name);
+  }
 }
 BENCHMARK(BM_NmpcReplayCappedVsConverged)->Iterations(1)->Unit(benchmark::kSecond);
 
