@@ -57,6 +57,21 @@ const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
      "speed change of the safe-tracker fallback"},
 };
 
+// the vehicle-side estimator's keys, also under nmpc.
+using control::DisturbanceEstimatorParams;
+const std::initializer_list<FloatKey<DisturbanceEstimatorParams>> kEstimatorFloats = {
+    {"nominal_lateral_capacity_mps2", &DisturbanceEstimatorParams::nominal_capacity_mps2, "m/s^2",
+     1.5, 30.0, false, "dry-road lateral-acceleration capacity the estimate starts from"},
+    {"grip_recover_time_s", &DisturbanceEstimatorParams::capacity_recover_time_s, "s", 0.01, 100.0,
+     false, "time constant of the capacity estimate's return to the dry value"},
+    {"understeer_deg_per_g", &DisturbanceEstimatorParams::understeer_deg_per_g, "deg/g", -10.0,
+     20.0, false,
+     "the car's linear understeer at the road wheel, which the grip estimate does not count as "
+     "saturation (teleopsim maneuver steady-circle)"},
+    {"estimator_time_constant_s", &DisturbanceEstimatorParams::time_constant_s, "s", 0.001, 10.0,
+     false, "low-pass of the disturbance estimate"},
+};
+
 // an integer key bound to a member of NmpcParams
 struct NmpcIntKey {
   const char* name;
@@ -180,35 +195,7 @@ void AddRunKeys(ConfigSchema& schema) {
               .default_value = d.srpt.estimator.estimate_capacity,
               .help = "limit the NMPC model's lateral acceleration by a capacity estimated from "
                       "the car's own yaw rate against its steering (friction)"});
-  schema.Add({.name = "nmpc.nominal_lateral_capacity_mps2",
-              .type = ConfigType::kFloat,
-              .default_value = d.srpt.estimator.nominal_capacity_mps2,
-              .unit = "m/s^2",
-              .min = 1.5,
-              .max = 30.0,
-              .help = "dry-road lateral-acceleration capacity the estimate starts from"});
-  schema.Add({.name = "nmpc.grip_recover_time_s",
-              .type = ConfigType::kFloat,
-              .default_value = d.srpt.estimator.capacity_recover_time_s,
-              .unit = "s",
-              .min = 0.01,
-              .max = 100.0,
-              .help = "time constant of the capacity estimate's return to the dry value"});
-  schema.Add({.name = "nmpc.understeer_deg_per_g",
-              .type = ConfigType::kFloat,
-              .default_value = d.srpt.estimator.understeer_deg_per_g,
-              .unit = "deg/g",
-              .min = -10.0,
-              .max = 20.0,
-              .help = "the car's linear understeer at the road wheel, which the grip estimate "
-                      "does not count as saturation (teleopsim maneuver steady-circle)"});
-  schema.Add({.name = "nmpc.estimator_time_constant_s",
-              .type = ConfigType::kFloat,
-              .default_value = d.srpt.estimator.time_constant_s,
-              .unit = "s",
-              .min = 0.001,
-              .max = 10.0,
-              .help = "low-pass of the disturbance estimate"});
+  AddFloatKeys(schema, "nmpc.", d.srpt.estimator, kEstimatorFloats);
 }
 
 RunSettings RunSettingsFrom(const Config& config) {
@@ -238,11 +225,8 @@ RunSettings RunSettingsFrom(const Config& config) {
     s.srpt.nmpc.*k.member = static_cast<int>(config.GetInt(std::string("nmpc.") + k.name));
   }
   s.srpt.estimate_disturbance = config.GetBool("nmpc.estimate_disturbance");
-  s.srpt.estimator.time_constant_s = config.GetFloat("nmpc.estimator_time_constant_s");
   s.srpt.estimator.estimate_capacity = config.GetBool("nmpc.estimate_grip");
-  s.srpt.estimator.nominal_capacity_mps2 = config.GetFloat("nmpc.nominal_lateral_capacity_mps2");
-  s.srpt.estimator.capacity_recover_time_s = config.GetFloat("nmpc.grip_recover_time_s");
-  s.srpt.estimator.understeer_deg_per_g = config.GetFloat("nmpc.understeer_deg_per_g");
+  ReadFloatKeys(config, "nmpc.", &s.srpt.estimator, kEstimatorFloats);
   return s;
 }
 
