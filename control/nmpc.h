@@ -37,11 +37,12 @@ struct NmpcParams {
   double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)
   // Solver: the iteration caps and the step tolerance are the compute budget (deterministic,
   // never wall time). Real-time iteration with a little more where it matters: a warm solve
-  // takes one Newton step from the shifted warm start and goes on (up to max_iterations) only
-  // while a step still moved some variable by more than step_tol (max norm, each variable in
-  // its own unit: m, rad, m/s, rad/s, m/s^2). Replay of a 26 km/h delay-srpt lap
+  // takes one Newton step from the shifted warm start and goes on (up to max_iterations) until
+  // a full step (no line-search cut) changed no variable by more than step_tol (max norm, each
+  // variable in its own unit: m, rad, m/s, rad/s, m/s^2). Replay of a 26 km/h delay-srpt lap
   // (tools/bench/nmpc_replay_bench.cpp): one step only, 88 % of plans within 5 cm of the
-  // converged one; this budget 96 % at the same median cost (~0.8 ms); cap 3, 98 % at 1.7 ms.
+  // converged one, median 0.8 ms; this budget 98 %, median 0.76 ms, p99 3.3 ms; cap 8, 99.1 %
+  // (the rest in G's slide, where the converged plan is 20-60 iterations away).
   // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
   int max_iterations = 4;             // warm solves
   int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)

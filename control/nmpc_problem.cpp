@@ -17,6 +17,7 @@ namespace {
 using namespace nmpc_ad;
 
 constexpr double kInfinity = 1e19;  // Ipopt's default nlp_{lower,upper}_bound_inf
+constexpr double kFullStep = 0.99;  // primal step size counted as a full Newton step
 using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, kLocalArgs, 1>>;
 
 struct ModelConstants {
@@ -553,11 +554,13 @@ void NmpcProblem::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipo
 bool NmpcProblem::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iter, Ipopt::Number,
                                         Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                         Ipopt::Number d_norm, Ipopt::Number, Ipopt::Number,
-                                        Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                        Ipopt::Number alpha_pr, Ipopt::Index,
+                                        const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
   iterations_ = iter;
-  // d_norm is the step that led to this iterate; near the solution Newton's next is far smaller
-  if (iter >= 1 && d_norm <= step_tolerance_) {
+  // d_norm is the search direction that led to this iterate: taken in full (no line-search
+  // cut), a small one means Newton's regime, where the next is far smaller still
+  if (iter >= 1 && alpha_pr >= kFullStep && d_norm <= step_tolerance_) {
     settled_ = true;
     return false;
   }

@@ -131,6 +131,8 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
   const std::vector<std::string>& region = RecordedLap().region;
   PathDiffs all, after_placement, steady, probe_converged, probe_not_converged;
   std::map<std::string, PathDiffs> per_region;
+  // the iterations the converged probe and the budgeted solve took where they are > 5 cm apart
+  std::vector<double> miss_probe_iterations, miss_capped_iterations;
   int probe_failed = 0;
   int placements = 0;
   for (auto _ : state) {
@@ -162,6 +164,10 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
       }
       all.m.push_back(worst);
       per_region[region[i]].m.push_back(worst);
+      if (worst > kPathTolM) {
+        miss_probe_iterations.push_back(probe.iterations);
+        miss_capped_iterations.push_back(capped.iterations);
+      }
       (placed ? after_placement : steady).m.push_back(worst);
       (probe.status == control::NmpcStatus::kConverged ? probe_converged : probe_not_converged)
           .m.push_back(worst);
@@ -174,6 +180,11 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
   steady.Report(state, "steady");
   probe_converged.Report(state, "probe_conv");
   probe_not_converged.Report(state, "probe_notconv");
+  if (!miss_probe_iterations.empty()) {
+    state.counters["miss_probe_iters_median"] = Quantile(miss_probe_iterations, 0.5);
+    state.counters["miss_probe_iters_max"] = Quantile(miss_probe_iterations, 1.0);
+    state.counters["miss_iters_median"] = Quantile(miss_capped_iterations, 0.5);
+  }
   for (const auto& [name, diffs] : per_region) {
     diffs.Report(state, "region" + name);
   }
