@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include "app/config_keys.h"
 #include "app/run_keys.h"
 #include "app/vehicle_keys.h"
@@ -194,6 +199,35 @@ TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
   EXPECT_FALSE(crawl.finished);
 }
 
+// Smallest and largest lateral_capacity of the nmpc.csv rows with t in [t0, t1].
+struct GripRange {
+  double min = 1e9;
+  double max = -1e9;
+};
+GripRange CapacityRange(const std::string& nmpc_csv, double t0, double t1) {
+  std::istringstream lines(nmpc_csv);
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> header;
+  for (std::istringstream h(line); std::getline(h, line, ',');)
+    header.push_back(line);
+  const auto column = static_cast<std::size_t>(
+      std::find(header.begin(), header.end(), "lateral_capacity") - header.begin());
+  GripRange range;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> f;
+    for (std::istringstream cells(line); std::getline(cells, line, ',');)
+      f.push_back(line);
+    const double t = std::stod(f.at(0));
+    if (t < t0 || t > t1)
+      continue;
+    const double capacity = std::stod(f.at(column));
+    range.min = std::min(range.min, capacity);
+    range.max = std::max(range.max, capacity);
+  }
+  return range;
+}
+
 TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
   const Fixture f;
   const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));
@@ -204,6 +238,14 @@ TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
     // the steer-rate limited double lane change: the NMPC slows down and stays close
     EXPECT_LT(r.regions[2].rms_cte_m, 0.5) << mode;
     EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / 3.6) << mode;
+    // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
+    // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
+    const GripRange a = CapacityRange(r.nmpc_csv, 0.0, r.regions[0].time_s);
+    EXPECT_EQ(a.min, a.max) << mode;
+    const GripRange lap = CapacityRange(r.nmpc_csv, 0.0, 1e9);
+    EXPECT_EQ(a.max, lap.max) << mode;
+    EXPECT_LT(lap.min, 3.5) << mode;
+    EXPECT_GT(lap.min, 1.5) << mode;
   }
 }
 
