@@ -194,7 +194,8 @@ class ClosedLoop {
   const HumanSteer human_steer_;
   long next_frame_ = 0;
   std::size_t next_extra_ = 0;
-  std::vector<control::Pose2> nmpc_path_;  // the latest solve's, for frames
+  std::vector<control::Pose2> nmpc_path_;   // the latest solve's, for frames
+  std::optional<double> lateral_capacity_;  // the latest solve's grip estimate, for frames
   bool failures_forced_ = false;
   const physics::VehicleParams params_;
   const RunSettings settings_;
@@ -341,6 +342,7 @@ void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve,
   static constexpr const char* kFallback[] = {"none", "shifted_plan", "safe_tracker", "cold_start"};
   solve_ms_.push_back(solve.solve_ms);
   nmpc_path_ = solve.path;
+  lateral_capacity_ = measured.lateral_capacity;
   char head[224];
   std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,%.5f,%.5f,%.4f,", t,
                 kStatus[static_cast<int>(solve.status)], solve.iterations,
@@ -408,6 +410,7 @@ FrameSample ClosedLoop::MakeSample(double t, const physics::TrackProjection& pro
   if (srpt()) {
     f.reference = reference_;
     f.nmpc_path = nmpc_path_;
+    f.lateral_capacity = lateral_capacity_;
   }
   return f;
 }

@@ -67,6 +67,7 @@ struct FrameSample {
   double wind_across = 0.0;       // m/s, positive toward the road's left
   std::optional<control::Pose2> delayed, predicted, reference;
   std::vector<control::Pose2> nmpc_path;
+  std::optional<double> lateral_capacity;  // SRPT: the grip estimate of the last solve, m/s^2
 };
 
 // Called at `rate_hz` of simulated time (never at machine speed), from t = 0, and at every

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -71,19 +72,24 @@ class CsvCursor {
     std::vector<CsvField> fields;
     if (!Next(&fields))
       Fail(1, "the file is empty (no header line)");
-    std::map<std::string_view, std::size_t> index;
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      index.emplace(fields[i].text, i);
+      index_.emplace(fields[i].text, i);
     }
     std::vector<std::size_t> out;
     for (const std::string_view name : names) {
-      const auto it = index.find(name);
-      if (it == index.end())
+      const auto it = index_.find(name);
+      if (it == index_.end())
         Fail(1, "the header has no column '" + std::string(name) + "'");
       out.push_back(it->second);
     }
     *field_count = fields.size();
     return out;
+  }
+
+  // After Header: the index of a column files may lack (written by a later version).
+  std::optional<std::size_t> OptionalColumn(std::string_view name) const {
+    const auto it = index_.find(name);
+    return it == index_.end() ? std::nullopt : std::optional(it->second);
   }
 
   void ExpectFields(const std::vector<CsvField>& fields, std::size_t count) const {
@@ -98,6 +104,7 @@ class CsvCursor {
   std::string file_;
   std::size_t pos_ = 0;
   int line_ = 0;
+  std::map<std::string_view, std::size_t> index_;  // header name -> column
 };
 
 }  // namespace teleopsim::app

@@ -129,6 +129,7 @@ render::FrameScene BuildFrameScene(const FrameSample& sample, const physics::Veh
   h.tau2_s = sample.tau2;
   h.cross_track_error_m = sample.cte;
   h.region = sample.region;
+  h.lateral_capacity_mps2 = sample.lateral_capacity;
   for (const TrailState::CteSample& c : trail->cte) {
     h.cte_history_m.push_back(static_cast<float>(c.cte));
   }

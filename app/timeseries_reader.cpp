@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -127,6 +128,7 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
   CsvCursor csv(text, file);
   std::size_t count = 0;
   const std::vector<std::size_t> at = csv.Header({"t", "solve_ms", "path"}, &count);
+  const std::optional<std::size_t> capacity_at = csv.OptionalColumn("lateral_capacity");
   std::vector<NmpcSolve> solves;
   std::vector<CsvField> f;
   while (csv.Next(&f)) {
@@ -138,6 +140,12 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
     if (!solves.empty() && solve.t < solves.back().t)
       csv.Fail(f[at[0]].column, "time " + std::string(f[at[0]].text) + " goes back");
     solve.solve_ms = csv.Number(f[at[1]], "solve_ms");
+    if (capacity_at) {
+      // "inf": the run did not estimate grip (nmpc.estimate_grip = false)
+      const CsvField& capacity = f[*capacity_at];
+      solve.lateral_capacity = capacity.text == "inf" ? std::numeric_limits<double>::infinity()
+                                                      : csv.Number(capacity, "lateral_capacity");
+    }
     // "x:y;x:y;...", each pair checked where it stands
     const CsvField& path = f[at[2]];
     std::size_t start = 0;
@@ -225,8 +233,10 @@ FrameSample RecordedRun::SampleAt(double t) const {
     f.cte = Lerp(a.cte, b.cte, alpha);
     f.wind_across = Lerp(a.wind_across, b.wind_across, alpha);
   }
-  if (const NmpcSolve* solve = SolveAt(t))
+  if (const NmpcSolve* solve = SolveAt(t)) {
     f.nmpc_path = solve->path;
+    f.lateral_capacity = solve->lateral_capacity;
+  }
   return f;
 }
 

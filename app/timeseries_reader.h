@@ -19,8 +19,9 @@ using TimeseriesRow = FrameSample;
 // One row of nmpc.csv: when the solve ran and the path it predicted.
 struct NmpcSolve {
   double t = 0.0;
-  double solve_ms = 0.0;             // wall time of the solve, ms
-  std::vector<control::Pose2> path;  // yaw 0: the file keeps positions only
+  double solve_ms = 0.0;                   // wall time of the solve, ms
+  std::vector<control::Pose2> path;        // yaw 0: the file keeps positions only
+  std::optional<double> lateral_capacity;  // the grip estimate, m/s^2 (files since it was added)
 };
 
 // The parsers behind RecordedRun::Read. Throw std::runtime_error naming the file, the line and

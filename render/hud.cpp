@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 #include "render/palette.h"
 
@@ -59,7 +60,7 @@ void PlaceWindow(ImVec2 pos, ImVec2 size) {
 // Telemetry items flowed left to right across the top, wrapping at the display width.
 void TelemetryBar(const FrameScene& frame) {
   const HudValues& h = frame.hud;
-  const Item items[] = {
+  std::vector<Item> items = {
       MakeTextItem("mode", h.mode),
       MakeTextItem("region", h.region),
       MakeItem("t", "%.2f s", frame.t),
@@ -70,18 +71,23 @@ void TelemetryBar(const FrameScene& frame) {
       MakeItem("tau2", "%.0f ms", h.tau2_s * 1000.0),
       MakeItem("cte", "%+.2f m", h.cross_track_error_m),
   };
+  if (h.lateral_capacity_mps2) {
+    items.push_back(std::isfinite(*h.lateral_capacity_mps2)
+                        ? MakeItem("grip", "%.1f m/s^2", *h.lateral_capacity_mps2)
+                        : MakeTextItem("grip", "off"));
+  }
   const ImGuiStyle& style = ImGui::GetStyle();
   const float display_w = ImGui::GetIO().DisplaySize.x;
   const float gap = kItemGapEm * ImGui::GetFontSize();
   const float avail = display_w - 2.0F * style.WindowPadding.x;
   // lay out once to know the height: a new line whenever the next item does not fit
-  bool new_line[std::size(items)] = {};
+  std::vector<char> new_line(items.size(), 0);
   int lines = 1;
   float x = 0.0F;
-  for (std::size_t i = 0; i < std::size(items); ++i) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
     const float w = ItemWidth(items[i]);
     if (i > 0 && x + gap + w > avail) {
-      new_line[i] = true;
+      new_line[i] = 1;
       ++lines;
       x = w;
     } else {
@@ -93,7 +99,7 @@ void TelemetryBar(const FrameScene& frame) {
                        style.ItemSpacing.y;
   PlaceWindow({0.0F, 0.0F}, {display_w, height});
   ImGui::Begin("##telemetry", nullptr, kFixedWindow);
-  for (std::size_t i = 0; i < std::size(items); ++i) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
     if (i > 0 && !new_line[i]) {
       ImGui::SameLine(0.0F, gap);
     }

@@ -59,16 +59,17 @@ struct WindArrow {
 
 // Values shown by the HUD; the sim time shown is FrameScene::t.
 struct HudValues {
-  std::string mode;                  // mode id, e.g. "delay-srpt"
-  double v_ref_mps = 0.0;            // commanded speed, m/s
-  double speed_mps = 0.0;            // actual speed, m/s
-  double steering_wheel_rad = 0.0;   // steering-wheel angle, rad, left positive
-  double tau1_s = 0.0;               // uplink delay, s
-  double tau2_s = 0.0;               // downlink delay (age of the newest frame), s
-  double cross_track_error_m = 0.0;  // left positive, m
-  std::string region;                // region the car is in
-  std::vector<float> cte_history_m;  // recent cross-track errors, oldest first, m
-  double cte_history_span_s = 0.0;   // time covered by cte_history_m, s
+  std::string mode;                             // mode id, e.g. "delay-srpt"
+  double v_ref_mps = 0.0;                       // commanded speed, m/s
+  double speed_mps = 0.0;                       // actual speed, m/s
+  double steering_wheel_rad = 0.0;              // steering-wheel angle, rad, left positive
+  double tau1_s = 0.0;                          // uplink delay, s
+  double tau2_s = 0.0;                          // downlink delay (age of the newest frame), s
+  double cross_track_error_m = 0.0;             // left positive, m
+  std::string region;                           // region the car is in
+  std::optional<double> lateral_capacity_mps2;  // SRPT: the car's grip estimate (inf: off)
+  std::vector<float> cte_history_m;             // recent cross-track errors, oldest first, m
+  double cte_history_span_s = 0.0;              // time covered by cte_history_m, s
 };
 
 // Everything that changes from frame to frame.

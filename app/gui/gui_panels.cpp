@@ -190,6 +190,7 @@ void GuiApp::PlotPanel() {
   const std::vector<float> tau2 = plots->Channel(&P::tau2_ms);
   Plot("tau1 ms", plots->Channel(&P::tau1_ms), &tau2, "tau2");
   Plot("NMPC solve ms", plots->Channel(&P::solve_ms), nullptr, "");
+  Plot("NMPC grip m/s^2", plots->Channel(&P::grip_mps2), nullptr, "");
 }
 
 void GuiApp::ReplayPanel() {

@@ -1,5 +1,6 @@
 #include "app/gui/plot_history.h"
 
+#include <cmath>
 #include <numbers>
 
 namespace teleopsim::app::gui {
@@ -31,6 +32,8 @@ void PlotHistory::Add(const FrameSample& sample, std::optional<double> solve_ms)
   p.tau1_ms = static_cast<float>(sample.tau1 * 1000.0);
   p.tau2_ms = static_cast<float>(sample.tau2 * 1000.0);
   p.solve_ms = static_cast<float>(solve_ms.value_or(0.0));
+  if (sample.lateral_capacity && std::isfinite(*sample.lateral_capacity))
+    p.grip_mps2 = static_cast<float>(*sample.lateral_capacity);
   points_.push_back(p);
   while (points_.front().t < p.t - kSpan_s)
     points_.pop_front();

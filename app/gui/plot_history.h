@@ -26,6 +26,7 @@ class PlotHistory {
     float tau1_ms = 0.0F;         // uplink transit of the command in use
     float tau2_ms = 0.0F;         // age of the frame the operator sees
     float solve_ms = 0.0F;        // the latest NMPC solve's time (SRPT), 0 otherwise
+    float grip_mps2 = 0.0F;       // the NMPC's grip estimate (SRPT), 0 otherwise or when off
   };
 
   // Adds `sample` when the grid point after the newest one is due; `solve_ms` is the newest

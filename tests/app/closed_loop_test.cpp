@@ -249,6 +249,24 @@ TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
   }
 }
 
+TEST(ClosedLoop, FramesCarryTheGripEstimateInSrptOnly) {
+  const Fixture f;
+  for (const char* mode : {"delay-srpt", "smith-stanley"}) {
+    RunSettings s = f.Settings(mode, 20, 1);
+    s.max_time_s = 2.0;
+    int frames = 0, with_grip = 0;
+    FrameHook hook;
+    hook.rate_hz = 10.0;
+    hook.on_frame = [&](const FrameSample& sample) {
+      ++frames;
+      with_grip += sample.lateral_capacity.has_value() ? 1 : 0;
+    };
+    RunClosedLoop(f.track, f.vehicle, s, false, hook);
+    EXPECT_GT(frames, 10) << mode;
+    EXPECT_EQ(with_grip, std::string(mode) == "delay-srpt" ? frames : 0) << mode;
+  }
+}
+
 TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
   const Fixture f;
   for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {

@@ -276,6 +276,15 @@ TEST(TimeseriesReader, NamesTheLineAndColumnOfAMalformedField) {
   ASSERT_EQ(solves.size(), 1u);
   ASSERT_EQ(solves[0].path.size(), 2u);
   EXPECT_DOUBLE_EQ(solves[0].path[1].y, -4.0);
+  EXPECT_FALSE(solves[0].lateral_capacity.has_value());  // a file from before the column
+  const std::string with_grip =
+      "t,status,iters,fallback,solve_ms,road_wheel_cmd,accel_cmd,lateral_capacity,path\n";
+  const auto grip = ParseNmpc(with_grip + "0.020,capped,1,none,1.0,0,0,2.9500,1:2\n" +
+                                  "0.040,capped,1,none,1.0,0,0,inf,1:2\n",
+                              "n.csv");
+  ASSERT_EQ(grip.size(), 2u);
+  EXPECT_DOUBLE_EQ(grip[0].lateral_capacity.value(), 2.95);
+  EXPECT_TRUE(std::isinf(grip[1].lateral_capacity.value()));
   const auto np = [](const std::string& t, const std::string& f) { return ParseNmpc(t, f); };
   EXPECT_EQ(error(np, nmpc + "0.020,converged,3,none,1.0,0,0,1:2;3.5-4\n"),
             "f.csv:2:36: column 'path': '3.5-4' is not x:y");

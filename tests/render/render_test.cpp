@@ -77,6 +77,21 @@ TEST_F(RenderTest, HudTextRegionIsNotEmpty) {
   EXPECT_GT(light, 100) << "glyph pixels in the telemetry bar";
 }
 
+// SRPT frames carry the grip estimate: one more telemetry item, nothing else changes.
+TEST_F(RenderTest, TheGripEstimateIsAnExtraTelemetryItem) {
+  Renderer renderer(&context_, TestConfig());
+  renderer.SetTrack(StadiumTrack());
+  FrameScene frame = StadiumFrame();
+  renderer.Render(frame, CameraMode::kOverview);
+  const Image without = renderer.ReadPixels();
+  frame.hud.lateral_capacity_mps2 = 2.9;
+  renderer.Render(frame, CameraMode::kOverview);
+  const Image with = renderer.ReadPixels();
+  const int bar_bottom = kHeight / 2;  // the bar: at this width its items wrap onto 4-5 lines
+  EXPECT_GT(CountDifferent(with, without, 0, 0, kWidth, bar_bottom), 20u);
+  EXPECT_EQ(CountDifferent(with, without, 0, bar_bottom, kWidth, kHeight), 0u);
+}
+
 TEST_F(RenderTest, RegionLettersAreDrawnAtTheirAnchors) {
   RenderConfig labels_only = WithoutHud();
   labels_only.hud.show_region_labels = true;
