@@ -5,12 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "app/config_keys.h"
 #include "app/run_keys.h"
+#include "app/timeseries_reader.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app {
@@ -199,31 +198,18 @@ TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
   EXPECT_FALSE(crawl.finished);
 }
 
-// Smallest and largest lateral_capacity of the nmpc.csv rows with t in [t0, t1].
+// Smallest and largest grip estimate of the nmpc.csv solves with t in [t0, t1].
 struct GripRange {
   double min = 1e9;
   double max = -1e9;
 };
 GripRange CapacityRange(const std::string& nmpc_csv, double t0, double t1) {
-  std::istringstream lines(nmpc_csv);
-  std::string line;
-  std::getline(lines, line);
-  std::vector<std::string> header;
-  for (std::istringstream h(line); std::getline(h, line, ',');)
-    header.push_back(line);
-  const auto column = static_cast<std::size_t>(
-      std::find(header.begin(), header.end(), "lateral_capacity") - header.begin());
   GripRange range;
-  while (std::getline(lines, line)) {
-    std::vector<std::string> f;
-    for (std::istringstream cells(line); std::getline(cells, line, ',');)
-      f.push_back(line);
-    const double t = std::stod(f.at(0));
-    if (t < t0 || t > t1)
+  for (const NmpcSolve& solve : ParseNmpc(nmpc_csv, "nmpc.csv")) {
+    if (solve.t < t0 || solve.t > t1)
       continue;
-    const double capacity = std::stod(f.at(column));
-    range.min = std::min(range.min, capacity);
-    range.max = std::max(range.max, capacity);
+    range.min = std::min(range.min, solve.lateral_capacity.value());
+    range.max = std::max(range.max, solve.lateral_capacity.value());
   }
   return range;
 }

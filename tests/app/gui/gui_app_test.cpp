@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "app/config_keys.h"
+#include "app/csv_cursor.h"
 #include "app/run_setup.h"
 #include "app/vehicle_keys.h"
 #include "tests/temp_dir_test.h"
@@ -60,15 +61,15 @@ class GuiAppTest : public testing_files::TempDirTest {
     return app->Scene();
   }
 
+  // Frames as fast as possible until the run ends and is saved (or 5000 frames).
+  void RunUntilSaved(GuiApp* app) {
+    app->SetRate(0.0F);
+    for (int n = 0; n < 5000 && !app->last_saved(); ++n)
+      Frame(app);
+  }
+
   ImGuiContext* context_ = nullptr;
 };
-
-std::string Slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST_F(GuiAppTest, ALiveRunIsTheBatchRunAndIsSavedWhenItEnds) {
   GuiApp app = MakeApp("delay-stanley");
@@ -86,7 +87,7 @@ TEST_F(GuiAppTest, ALiveRunIsTheBatchRunAndIsSavedWhenItEnds) {
   const Config config = ResolveWithVehicle(BuildSchema(), dir / "config.resolved.toml", {});
   const RunSetup setup = PrepareRun(config);
   const RunResult batch = RunClosedLoop(setup.track, setup.vehicle, setup.settings, false);
-  EXPECT_EQ(Slurp(dir / "timeseries.csv"), batch.timeseries_csv);
+  EXPECT_EQ(ReadText(dir / "timeseries.csv"), batch.timeseries_csv);
 }
 
 TEST_F(GuiAppTest, PauseStepAndRateControlTheSimulatedTime) {
@@ -141,7 +142,7 @@ TEST_F(GuiAppTest, InHumanSrptTheKeysSteerTheReferenceOutline) {
   EXPECT_FALSE(scene->delayed_pose.has_value());
   const auto saved = app.SaveLive();
   ASSERT_TRUE(saved) << app.status();
-  const std::string input = Slurp(*saved / "human_input.csv");
+  const std::string input = ReadText(*saved / "human_input.csv");
   EXPECT_EQ(input.rfind("t,steer\n", 0), 0u);
   EXPECT_NE(input.find(",1\n"), std::string::npos);  // full left lock was sent
 }
@@ -149,9 +150,7 @@ TEST_F(GuiAppTest, InHumanSrptTheKeysSteerTheReferenceOutline) {
 TEST_F(GuiAppTest, ASavedRunReplaysAndScrubs) {
   GuiApp app = MakeApp("delay-srpt");
   ASSERT_TRUE(app.Start());
-  app.SetRate(0.0F);
-  for (int n = 0; n < 5000 && !app.last_saved(); ++n)
-    Frame(&app);
+  RunUntilSaved(&app);
   ASSERT_TRUE(app.last_saved()) << app.status();
   ASSERT_TRUE(app.Open(*app.last_saved())) << app.status();
   ASSERT_EQ(app.compared().size(), 1u);  // saved and opened: one run to compare
@@ -183,9 +182,7 @@ TEST_F(GuiAppTest, ASavedRunReplaysAndScrubs) {
 TEST_F(GuiAppTest, AComparedRunRidesAlongAsAGhost) {
   GuiApp app = MakeApp("delay-stanley");
   ASSERT_TRUE(app.Start());
-  app.SetRate(0.0F);
-  for (int n = 0; n < 5000 && !app.last_saved(); ++n)
-    Frame(&app);
+  RunUntilSaved(&app);
   ASSERT_TRUE(app.last_saved());
   ASSERT_TRUE(app.SetGhost(*app.last_saved())) << app.status();
   app.form().mode = "human-direct";
