@@ -15,6 +15,9 @@ namespace teleopsim::app {
 
 namespace {
 
+// --realtime without a value: a solve may take the NMPC's whole 50 Hz period.
+constexpr const char* kDefaultRealtimeDeadlineMs = "20";
+
 struct RunOptions {
   ConfigOptions config;
   std::string mode;
@@ -25,6 +28,7 @@ struct RunOptions {
   std::filesystem::path out;
   bool profile = false;
   std::filesystem::path human_input;
+  std::optional<std::string> realtime_ms;  // empty: kDefaultRealtimeDeadlineMs
   VideoOptions video;
 };
 
@@ -40,6 +44,9 @@ int Run(const RunOptions& o) {
     flags.push_back("track.file=" + o.track_file);
   if (!o.vehicle_file.empty())
     flags.push_back("vehicle.file=" + o.vehicle_file);
+  if (o.realtime_ms)
+    flags.push_back(std::string("nmpc.realtime_deadline_ms=") +
+                    (o.realtime_ms->empty() ? kDefaultRealtimeDeadlineMs : *o.realtime_ms));
   // everything is checked before any work starts
   const Config config = o.config.Resolve(BuildSchema(), flags);
   const RunSetup setup = PrepareRun(config);
@@ -114,6 +121,12 @@ CommandRunner AddRunCommand(CLI::App& app) {
                   "human modes: replay a recorded human_input.csv")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--profile", options->profile, "time every phase of the loop (timing.json)");
+  cmd->add_option_function<std::string>(
+         "--realtime", [options](const std::string& ms) { options->realtime_ms = ms; },
+         "SRPT: stop each NMPC solve at this wall-clock deadline too (default 20 ms, the NMPC "
+         "period; same as --set nmpc.realtime_deadline_ms=MS); results then depend on the machine")
+      ->expected(0, 1)
+      ->type_name("[MS]");
   AddVideoOptions(*cmd, &options->video);
   return [cmd, options] { return *cmd ? Run(*options) : -1; };
 }

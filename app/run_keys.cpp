@@ -49,6 +49,10 @@ const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
     {"step_tol", &NmpcParams::step_tol, "", 0.0, 10.0, false,
      "a warm solve stops once a Newton step changed no variable by more (m, rad, m/s, rad/s, "
      "m/s^2); 0 = off"},
+    {"near_limit_share", &NmpcParams::near_limit_share, "", 0.0, 10.0, false,
+     "a warm start asking for this share of the estimated lateral capacity is near the limit"},
+    {"near_limit_step_tol", &NmpcParams::near_limit_step_tol, "", 0.0, 10.0, false,
+     "nmpc.step_tol near the friction limit; 0 = run to Ipopt's tolerance there"},
     {"realtime_deadline_ms", &NmpcParams::realtime_deadline_ms, "ms", 0.0, 1000.0, false,
      "wall-clock budget per solve; 0 = off (experiments: the iteration cap only)"},
     {"safe_speed_mps", &NmpcParams::safe_speed_mps, "m/s", 0.0, 20.0, false,
@@ -83,7 +87,7 @@ struct NmpcIntKey {
 const std::initializer_list<NmpcIntKey> kNmpcInts = {
     {"intervals", &NmpcParams::intervals, 2, 500, "shooting intervals (paper 50)"},
     {"max_iterations", &NmpcParams::max_iterations, 1, 1000,
-     "Ipopt iteration cap of a warm solve: the compute budget, with nmpc.step_tol"},
+     "Ipopt iteration cap of a warm solve: the compute budget, with the step tolerances"},
     {"cold_max_iterations", &NmpcParams::cold_max_iterations, 1, 1000,
      "Ipopt iteration cap of a cold solve"},
     {"max_consecutive_failures", &NmpcParams::max_consecutive_failures, 1, 100,

@@ -116,6 +116,12 @@ void SetSolveOptions(Ipopt::OptionsList& o, bool warm, int max_iterations) {
   SetOption(o, "max_iter", max_iterations);
 }
 
+// The step tolerance of a warm solve from the problem's start (NmpcParams: step_tol, tighter
+// near the friction limit).
+double StepTolerance(const NmpcParams& p, const NmpcProblem& problem, const NmpcIterate& start) {
+  return problem.GripShare(start) >= p.near_limit_share ? p.near_limit_step_tol : p.step_tol;
+}
+
 // The shifted warm start (`plan` aged `plan_age` intervals) or the cold rollout into
 // problem->start(); the problem holds the solve's data already.
 void PrepareStart(bool warm, const NmpcIterate& plan, int plan_age,
@@ -267,7 +273,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                     std::chrono::duration<double, std::milli>(s.params.realtime_deadline_ms))
           : std::chrono::steady_clock::time_point::max());
-  problem.set_step_tolerance(warm ? s.params.step_tol : 0.0);
+  problem.set_step_tolerance(warm ? StepTolerance(s.params, problem, problem.start()) : 0.0);
   problem.set_fail_evaluations(s.forced_failures > 0);
   s.forced_failures = std::max(0, s.forced_failures - 1);
 
@@ -323,7 +329,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
 }
 
 NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                                int max_iterations, double step_tol) const {
+                                int max_iterations, bool step_rule) const {
   if (max_iterations < 0) {
     throw std::invalid_argument("ProbeConverged: max_iterations >= 0");
   }
@@ -339,7 +345,8 @@ NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcRe
   PrepareStart(warm, s.plan, s.plan_age + 1, measurement, problem);
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.params);
   SetSolveOptions(*app->Options(), warm, max_iterations);
-  problem->set_step_tolerance(warm ? step_tol : 0.0);
+  problem->set_step_tolerance(
+      warm && step_rule ? StepTolerance(s.params, *problem, problem->start()) : 0.0);
   const Ipopt::ApplicationReturnStatus ipopt_status = app->OptimizeTNLP(tnlp);
 
   NmpcOutput out;

@@ -35,20 +35,27 @@ struct NmpcParams {
   double w_steer_rate = 10.0;  // steering rate, 1/((rad/s)^2 s)
   double w_accel = 0.5;        // acceleration, 1/((m/s^2)^2 s)
   double w_speed = 1.0;        // speed minus V_ref, 1/((m/s)^2 s)
-  // Solver: the iteration caps and the step tolerance are the compute budget (deterministic,
-  // never wall time). Real-time iteration with a little more where it matters: a warm solve
-  // takes one Newton step from the shifted warm start and goes on (up to max_iterations) until
-  // a full step (no line-search cut) changed no variable by more than step_tol (max norm, each
-  // variable in its own unit: m, rad, m/s, rad/s, m/s^2). Replay of a 26 km/h delay-srpt lap
-  // (tools/bench/nmpc_replay_bench.cpp): one step only, 88 % of plans within 5 cm of the
-  // converged one, median 0.8 ms; this budget 98 %, median 0.76 ms, p99 3.3 ms; cap 8, 99.1 %
-  // (the rest in G's slide, where the converged plan is 20-60 iterations away).
+  // Solver: the iteration caps and the step tolerances are the compute budget (deterministic,
+  // never wall time). Real-time iteration with more where it matters: a warm solve takes one
+  // Newton step from the shifted warm start and goes on (up to max_iterations) until a full step
+  // (no line-search cut) changed no variable by more than step_tol (max norm, each variable in
+  // its own unit: m, rad, m/s, rad/s, m/s^2; the acceleration's step is the largest in 97 % of
+  // solves). Near the friction limit, where the warm start asks at some interval for at least
+  // near_limit_share of the estimated lateral capacity (GripFactor down 3 %: the model is
+  // strongly nonlinear there and one Newton step lands far from the converged plan), the
+  // tolerance is near_limit_step_tol. Replay of a 26 km/h delay-srpt lap
+  // (tools/bench/nmpc_replay_bench.cpp), plans within 5 cm of the converged one: one step only
+  // 88 %; step_tol 0.2 alone, cap 4: 98.2 % (misses all in G's slide, 20-60 iterations from
+  // converged); step_tol 0.05 everywhere 99.5 % but the median solve takes 2 steps (lap 12x);
+  // this budget 99.7 %, median 0.79 ms, lap 15x.
   // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
-  int max_iterations = 4;             // warm solves
+  int max_iterations = 12;            // warm solves
   int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
   double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
   double acceptable_tol = 1e-4;       // Ipopt acceptable_tol
   double step_tol = 0.2;              // warm solves stop after a step of at most this; 0 off
+  double near_limit_share = 0.6;      // share of the lateral capacity counted as near the limit
+  double near_limit_step_tol = 0.02;  // step_tol there; 0 = run to Ipopt's tolerance
   int max_consecutive_failures = 3;   // failed solves in a row before the safe tracker
   double realtime_deadline_ms = 0.0;  // wall-clock budget per solve, ms; 0 = off (experiments)
   // Safe tracker (fallback): pure pursuit to the reference point, gentle speed change.
@@ -140,13 +147,13 @@ class Nmpc {
 
   // Benchmark and analysis hook: the problem the next Solve(measurement, reference) would solve,
   // from the same start (the shifted warm start, or the cold rollout when that solve would be
-  // cold), with the controller's options but up to `max_iterations` iterations (warm or cold)
-  // and the step tolerance `step_tol` (0: run to Ipopt's tolerance), no realtime deadline and
-  // no forced failure. It uses an Ipopt application and problem of its
+  // cold), with the controller's options but up to `max_iterations` iterations (warm or cold),
+  // to Ipopt's tolerance or, with `step_rule`, the controller's step tolerances; no realtime
+  // deadline and no forced failure. It uses an Ipopt application and problem of its
   // own and changes nothing of the controller, so later solves are bit-identical to a run
   // without probes. The output's fallback is kNone; its path is empty when the probe fails.
   NmpcOutput ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                            int max_iterations, double step_tol = 0.0) const;
+                            int max_iterations, bool step_rule = false) const;
 
   // Flushes the warm start and the failure count (vehicle reset); the next solve is cold.
   void Reset();

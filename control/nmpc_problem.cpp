@@ -167,6 +167,19 @@ NmpcProblem::State NmpcProblem::Step(const State& x, const Input& u) const {
           x[kDelta] + dt_ * u[0]};
 }
 
+double NmpcProblem::GripShare(const NmpcIterate& plan) const {
+  const ModelConstants c =
+      Constants(params_, dt_, yaw_rate_offset_, lateral_velocity_, inv_capacity_);
+  double share = 0.0;
+  for (int k = 0; k < n_; ++k) {
+    const double v = plan.w[StateIndex(k) + kV];
+    const double accel_share = plan.w[StateIndex(k) + kAccel] * inv_capacity_;
+    const double q = v * v * Geometry(c, plan.w[StateIndex(k) + kDelta]).curvature;
+    share = std::max(share, std::abs(q) * inv_capacity_ * (1.0 + accel_share * accel_share));
+  }
+  return share;
+}
+
 void NmpcProblem::Shift(const NmpcIterate& from, int intervals, NmpcIterate* to) const {
   const auto copy_shifted = [&](const std::vector<double>& src, std::vector<double>* dst) {
     for (int k = 0; k <= n_; ++k) {

@@ -92,6 +92,9 @@ class NmpcProblem final : public Ipopt::TNLP {
   // `from` shifted by `intervals`: the last input and multipliers duplicated, the nodes past the
   // old horizon integrated with that input (duplicating the last node would open a gap of v h).
   void Shift(const NmpcIterate& from, int intervals, NmpcIterate* to) const;
+  // The largest share of the lateral capacity the plan asks for: the argument of the model's
+  // GripFactor at the start of each interval (0 without a capacity estimate).
+  double GripShare(const NmpcIterate& plan) const;
   // The initial state rolled out with constant inputs u (each node exact), zero multipliers.
   void Rollout(const Input& u, NmpcIterate* to) const;
 

@@ -38,6 +38,35 @@ TEST(RunCommand, WritesTheRunDirectoryAndRepeatsFromItsConfig) {
   }
 }
 
+TEST(RunCommand, RealtimeSetsTheSolveDeadline) {
+  // --realtime alone takes the NMPC period; with a value, that deadline: a microsecond ends
+  // every warm solve at Ipopt's first callback, before any step.
+  struct Case {
+    std::string flag;
+    std::string deadline;
+  };
+  for (const Case& c : std::vector<Case>{{"--realtime", "20.0"}, {"--realtime 0.001", "0.001"}}) {
+    const fs::path out = FreshDir("run_realtime");
+    const RunResult r =
+        RunTeleopsim("run --mode nodelay-srpt --speed 14 --track " + kShort.string() + " " +
+                     c.flag + " --set run.max_time_s=2 --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << c.flag << "\n" << r.output;
+    EXPECT_NE(Slurp(out / "config.resolved.toml").find("realtime_deadline_ms = " + c.deadline),
+              std::string::npos)
+        << c.flag;
+    if (c.deadline == "0.001") {
+      const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
+      EXPECT_GT(summary["nmpc"]["capped_fraction"].get<double>(), 0.9) << summary.dump();
+    }
+  }
+  const fs::path out = FreshDir("run_realtime_bad");
+  const RunResult bad =
+      RunTeleopsim("run --mode nodelay-srpt --speed 14 --realtime 5000 --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("nmpc.realtime_deadline_ms"), std::string::npos) << bad.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(RunCommand, BadInputFailsBeforeAnyWork) {
   struct Case {
     std::string args;

@@ -165,8 +165,8 @@ TEST(NmpcProbe, AtTheControllersCapReproducesTheNextSolve) {
   std::vector<NmpcOutput> probes;
   const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
     const bool cold = probes.empty();
-    probes.push_back(nmpc.ProbeConverged(
-        m, r, cold ? params.cold_max_iterations : params.max_iterations, params.step_tol));
+    probes.push_back(
+        nmpc.ProbeConverged(m, r, cold ? params.cold_max_iterations : params.max_iterations, true));
   };
   const LoopResult r =
       RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);

@@ -65,12 +65,12 @@ struct LoopResult {
 // The NMPC at 50 Hz on the kinematic model (1 ms steps, its rate-limited actuator). The model's
 // speed loop v' = k (target - v) gets target = v + a / k, so it starts each period at the
 // requested acceleration a and reaches v + a dt (1 - k dt / 2): never above the plan's v_1.
-// `before_solve` sees each solve's inputs first (probes).
-inline LoopResult RunLoop(Nmpc* nmpc, const ReferencePath& path, KinematicState state,
-                          const std::function<double(double)>& v_ref, int steps,
-                          const std::function<Pose2(const Pose2&)>& wrap = nullptr,
-                          const std::function<void(const NmpcMeasurement&, const NmpcReference&)>&
-                              before_solve = nullptr) {
+// `before_solve` sees each solve's inputs first (probes) and may add to the measurement.
+inline LoopResult RunLoop(
+    Nmpc* nmpc, const ReferencePath& path, KinematicState state,
+    const std::function<double(double)>& v_ref, int steps,
+    const std::function<Pose2(const Pose2&)>& wrap = nullptr,
+    const std::function<void(NmpcMeasurement&, const NmpcReference&)>& before_solve = nullptr) {
   const KinematicModelParams plant;
   LoopResult result;
   std::size_t hint = 0;

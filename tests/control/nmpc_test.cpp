@@ -286,6 +286,26 @@ TEST(NmpcModel, TheGripLimitCapsTheTurnAndSlowerTurnsTighter) {
   EXPECT_LT(braking, 0.6 * coasting);
 }
 
+TEST(NmpcModel, GripShareIsTheGripFactorsLargestArgument) {
+  // Constant steering, braking: the speed falls, so the first interval asks the most, its
+  // capacity shared with the braking as in the model's friction circle.
+  const NmpcParams params;
+  NmpcProblem problem(params);
+  const double v = 8.0, delta = 0.2, capacity = 6.0, accel = -3.0;
+  const double tan_beta = params.cg_to_rear_m / params.wheelbase_m * std::tan(delta);
+  const double curvature =
+      std::tan(delta) / params.wheelbase_m / std::sqrt(1.0 + tan_beta * tan_beta);
+  problem.SetData({{0.0, 0.0, 0.0}, v, delta, 0.0, 0.0, capacity}, {{}, 10.0});
+  NmpcIterate& plan = problem.start();
+  problem.Rollout({0.0, accel}, &plan);
+  const double share = v * v * curvature / capacity;
+  EXPECT_NEAR(problem.GripShare(plan), share * (1.0 + (accel / capacity) * (accel / capacity)),
+              1e-12);
+  problem.SetData({{0.0, 0.0, 0.0}, v, delta, 0.0, 0.0, std::numeric_limits<double>::infinity()},
+                  {{}, 10.0});
+  EXPECT_EQ(problem.GripShare(plan), 0.0);  // the plain kinematic model has no limit
+}
+
 // --- The controller ------------------------------------------------------------------------
 
 TEST(Nmpc, WarmStartNeedsFewerIterationsThanTheColdStart) {
@@ -460,6 +480,38 @@ TEST(Nmpc, StepToleranceEndsAWarmSolveOnceItsStepIsSmall) {
   EXPECT_LT(cut_iterations, full_iterations);
   EXPECT_EQ(cut.outputs.front().status, NmpcStatus::kConverged);  // a cold solve converges
   EXPECT_LT(cut.max_cte, 0.1);
+}
+
+TEST(Nmpc, NearTheFrictionLimitAWarmSolveUsesItsOwnStepTolerance) {
+  // The circle's steady turn asks 5.2 m/s^2: 65 % of a capacity of 8 (near the limit at 60 %),
+  // 26 % of 20. There, near_limit_step_tol 0 runs the warm solves to Ipopt's tolerance while
+  // 0.2 (step_tol's) stops them early; far from the limit the two controllers are identical.
+  const Circle circle;
+  const auto loop = [&](double capacity, double near_limit_step_tol) {
+    NmpcParams params;
+    params.max_iterations = 50;
+    params.near_limit_step_tol = near_limit_step_tol;
+    Nmpc nmpc(params);
+    const auto with_capacity = [capacity](NmpcMeasurement& m, const NmpcReference&) {
+      m.lateral_capacity = capacity;
+    };
+    return RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 10, nullptr, with_capacity);
+  };
+  const LoopResult near_tight = loop(8.0, 0.0);
+  const LoopResult near_loose = loop(8.0, 0.2);
+  const LoopResult far_tight = loop(20.0, 0.0);
+  const LoopResult far_loose = loop(20.0, 0.2);
+  int tight_iterations = 0, loose_iterations = 0;
+  for (std::size_t i = 1; i < near_tight.outputs.size(); ++i) {
+    EXPECT_EQ(near_tight.outputs[i].status, NmpcStatus::kConverged) << i;
+    EXPECT_EQ(near_loose.outputs[i].status, NmpcStatus::kCapped) << i;
+    EXPECT_EQ(far_tight.outputs[i].status, NmpcStatus::kCapped) << i;
+    EXPECT_EQ(far_tight.outputs[i].iterations, far_loose.outputs[i].iterations) << i;
+    EXPECT_EQ(far_tight.outputs[i].road_wheel_cmd, far_loose.outputs[i].road_wheel_cmd) << i;
+    tight_iterations += near_tight.outputs[i].iterations;
+    loose_iterations += near_loose.outputs[i].iterations;
+  }
+  EXPECT_GT(tight_iterations, loose_iterations);
 }
 
 TEST(Nmpc, IpoptCpuTimeReadsZero) {
