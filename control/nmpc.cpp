@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
@@ -401,3 +402,18 @@ Number SysTime() {
   return 0.0;
 }
 }  // namespace Ipopt
+
+#ifdef TELEOPSIM_MUMPS_5_5
+// MUMPS 5.5 ends every call (each analysis, factorisation and solve Ipopt asks for) by sizing a
+// JOB=7 save file, a walk over the instance's ~200 components by name (string compares): ~10 %
+// of a lap here. Nothing saves an instance, and the sizes land only in MUMPS' informational
+// RINFO(7-8); so this definition, bound like the ones above in place of the library's (called
+// through its PLT), reports 0 bytes. Arguments as in MUMPS 5.5's dmumps_save_restore.F: the
+// instance, then the file and structure sizes (INTEGER(8), intent out). control/CMakeLists.txt
+// compiles it only against that version; tests/control/nmpc_test.cpp checks the binding.
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t* file_size,
+                                                                     std::int64_t* struc_size) {
+  *file_size = 0;
+  *struc_size = 0;
+}
+#endif

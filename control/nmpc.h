@@ -47,7 +47,7 @@ struct NmpcParams {
   // (tools/bench/nmpc_replay_bench.cpp), plans within 5 cm of the converged one: one step only
   // 88 %; step_tol 0.2 alone, cap 4: 98.2 % (misses all in G's slide, 20-60 iterations from
   // converged); step_tol 0.05 everywhere 99.5 % but the median solve takes 2 steps (lap 12x);
-  // this budget 99.7 %, median 0.79 ms, lap 15x.
+  // this budget 99.6 %, median 0.68 ms, p99 3.9 ms, lap 17x.
   // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
   int max_iterations = 12;            // warm solves
   int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)

@@ -2,6 +2,7 @@
 // start, bounds, the fallback chain and the realtime deadline.
 #include "control/nmpc.h"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <IpIpoptApplication.hpp>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -23,6 +25,11 @@
 #include "control/nmpc_problem.h"
 #include "tests/control/nmpc_loop.h"
 #include "tests/control/reference_path.h"
+
+#ifdef TELEOPSIM_MUMPS_5_5
+extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t*,
+                                                                     std::int64_t*);
+#endif
 
 namespace teleopsim::control {
 namespace {
@@ -532,6 +539,16 @@ TEST(Nmpc, IpoptCpuTimeReadsZero) {
   EXPECT_EQ(app->Statistics()->TotalCpuTime(), 0.0);
   EXPECT_GT(app->Statistics()->TotalWallclockTime(), 0.0);
 }
+
+#ifdef TELEOPSIM_MUMPS_5_5
+TEST(Nmpc, MumpsSaveSizeEstimateBindsToTheStub) {
+  // The dynamic linker resolves the routine to control/nmpc.cpp's definition, which libdmumps'
+  // own calls (through its PLT) then reach: the first in the lookup order is the executable's.
+  ASSERT_NE(dlopen("libdmumps_seq-5.5.so", RTLD_NOW | RTLD_NOLOAD), nullptr);
+  EXPECT_EQ(dlsym(RTLD_DEFAULT, "__dmumps_save_restore_MOD_dmumps_compute_memory_save"),
+            reinterpret_cast<void*>(&__dmumps_save_restore_MOD_dmumps_compute_memory_save));
+}
+#endif
 
 }  // namespace
 }  // namespace teleopsim::control
