@@ -46,6 +46,10 @@ const std::initializer_list<FloatKey<NmpcParams>> kNmpcFloats = {
     {"w_speed", &NmpcParams::w_speed, "s/m^2", 0.0, 1e6, false, "stage speed minus V_ref"},
     {"tol", &NmpcParams::tol, "", 0.0, 1.0, true, "Ipopt tol"},
     {"acceptable_tol", &NmpcParams::acceptable_tol, "", 0.0, 1.0, true, "Ipopt acceptable_tol"},
+    {"warm_mu_init", &NmpcParams::warm_mu_init, "", 0.0, 1.0, true,
+     "Ipopt mu_init of a warm solve (a cold one: Ipopt's 0.1)"},
+    {"warm_start_push", &NmpcParams::warm_start_push, "", 0.0, 0.5, true,
+     "Ipopt warm_start bound/slack/multiplier push and frac"},
     {"step_tol", &NmpcParams::step_tol, "", 0.0, 10.0, false,
      "a warm solve stops once a Newton step changed no variable by more (m, rad, m/s, rad/s, "
      "m/s^2); 0 = off"},

@@ -18,10 +18,6 @@
 namespace teleopsim::control {
 namespace {
 
-// Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
-// keep its iterate and multipliers almost where they are.
-constexpr double kWarmMuInit = 1e-5;
-constexpr double kWarmStartPush = 1e-6;
 constexpr double kColdMuInit = 0.1;  // Ipopt's default
 // Safe tracker's speed loop, 1/s: reaches the safe speed within a few seconds, no overshoot.
 constexpr double kSafeSpeedGain = 1.0;
@@ -98,11 +94,11 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const NmpcParams& p) {
   // Workspace headroom: Ipopt's default 1000 % maps ~11x the estimate afresh per factorisation
   // (page faults, ~12 % of a solve here); Ipopt doubles it itself if MUMPS asks for more.
   SetOption(o, "mumps_mem_percent", 20);
-  SetOption(o, "warm_start_bound_push", kWarmStartPush);
-  SetOption(o, "warm_start_bound_frac", kWarmStartPush);
-  SetOption(o, "warm_start_slack_bound_push", kWarmStartPush);
-  SetOption(o, "warm_start_slack_bound_frac", kWarmStartPush);
-  SetOption(o, "warm_start_mult_bound_push", kWarmStartPush);
+  SetOption(o, "warm_start_bound_push", p.warm_start_push);
+  SetOption(o, "warm_start_bound_frac", p.warm_start_push);
+  SetOption(o, "warm_start_slack_bound_push", p.warm_start_push);
+  SetOption(o, "warm_start_slack_bound_frac", p.warm_start_push);
+  SetOption(o, "warm_start_mult_bound_push", p.warm_start_push);
   // An empty file name: no ipopt.opt from the working directory can change the results.
   if (app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt initialisation failed");
@@ -111,9 +107,9 @@ Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeApplication(const NmpcParams& p) {
 }
 
 // The options that differ between warm and cold solves.
-void SetSolveOptions(Ipopt::OptionsList& o, bool warm, int max_iterations) {
+void SetSolveOptions(Ipopt::OptionsList& o, const NmpcParams& p, bool warm, int max_iterations) {
   SetOption(o, "warm_start_init_point", warm ? "yes" : "no");
-  SetOption(o, "mu_init", warm ? kWarmMuInit : kColdMuInit);
+  SetOption(o, "mu_init", warm ? p.warm_mu_init : kColdMuInit);
   SetOption(o, "max_iter", max_iterations);
 }
 
@@ -189,7 +185,7 @@ Nmpc::Impl::Impl(const NmpcParams& p)
 void Nmpc::Impl::Configure(bool warm) {
   Ipopt::OptionsList& o = *app->Options();
   if (!configured || configured->first != warm) {
-    SetSolveOptions(o, warm, warm ? params.max_iterations : params.cold_max_iterations);
+    SetSolveOptions(o, params, warm, warm ? params.max_iterations : params.cold_max_iterations);
   }
   if (!configured || configured->second != structure_ready) {
     SetOption(o, "warm_start_same_structure", structure_ready ? "yes" : "no");
@@ -345,7 +341,7 @@ NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcRe
   const bool warm = s.have_plan && !s.cold_pending;
   PrepareStart(warm, s.plan, s.plan_age + 1, measurement, problem);
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.params);
-  SetSolveOptions(*app->Options(), warm, max_iterations);
+  SetSolveOptions(*app->Options(), s.params, warm, max_iterations);
   problem->set_step_tolerance(
       warm && step_rule ? StepTolerance(s.params, *problem, problem->start()) : 0.0);
   const Ipopt::ApplicationReturnStatus ipopt_status = app->OptimizeTNLP(tnlp);

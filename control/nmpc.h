@@ -49,9 +49,13 @@ struct NmpcParams {
   // converged); step_tol 0.05 everywhere 99.5 % but the median solve takes 2 steps (lap 12x);
   // this budget 99.6 %, median 0.68 ms, p99 3.9 ms, lap 17x.
   // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
-  int max_iterations = 12;            // warm solves
-  int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
-  double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
+  int max_iterations = 12;       // warm solves
+  int cold_max_iterations = 50;  // cold solves (first, after Reset, after the safe tracker)
+  double tol = 1e-6;             // Ipopt tol (scaled NLP error)
+  // Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
+  // keep its iterate and multipliers almost where they are.
+  double warm_mu_init = 1e-5;         // Ipopt mu_init of a warm solve
+  double warm_start_push = 1e-6;      // Ipopt warm_start_{bound,slack_bound,mult_bound}_{push,frac}
   double acceptable_tol = 1e-4;       // Ipopt acceptable_tol
   double step_tol = 0.2;              // warm solves stop after a step of at most this; 0 off
   double near_limit_share = 0.6;      // share of the lateral capacity counted as near the limit
