@@ -34,6 +34,19 @@ teleopsim_require_cmake(Eigen3 libeigen3-dev)
 teleopsim_require_pkg(BULLET bullet-float64 libbullet-dev)
 teleopsim_require_pkg(OSMESA osmesa libosmesa6-dev)
 teleopsim_require_pkg(IPOPT ipopt coinor-libipopt-dev)
+# control/nmpc.cpp replaces one routine of MUMPS 5.5, Ipopt's linear solver (its save-file
+# sizing, nmpc.cpp says why), by its symbol: only when Ipopt's library needs exactly that MUMPS.
+set(TELEOPSIM_MUMPS_5_5 OFF)
+find_library(TELEOPSIM_DMUMPS_5_5 NAMES dmumps_seq-5.5)
+find_library(TELEOPSIM_IPOPT_LIBRARY NAMES ipopt HINTS ${IPOPT_LIBRARY_DIRS})
+if(TELEOPSIM_DMUMPS_5_5 AND TELEOPSIM_IPOPT_LIBRARY AND CMAKE_OBJDUMP)
+  execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${TELEOPSIM_IPOPT_LIBRARY}
+                  OUTPUT_VARIABLE ipopt_headers ERROR_QUIET)
+  if(ipopt_headers MATCHES "NEEDED +libdmumps_seq-5\\.5\\.so")
+    set(TELEOPSIM_MUMPS_5_5 ON)
+  endif()
+endif()
+message(STATUS "teleopsim: Ipopt links MUMPS 5.5 (its save-sizing stub): ${TELEOPSIM_MUMPS_5_5}")
 teleopsim_require_pkg(IMGUI imgui libimgui-dev)
 teleopsim_require_pkg(STB stb libstb-dev)
 

@@ -15,9 +15,9 @@ add_library(teleopsim_control STATIC
 target_link_libraries(teleopsim_control
   PUBLIC teleopsim_options teleopsim_physics PkgConfig::IPOPT
   PRIVATE tomlplusplus::tomlplusplus)
-# control/nmpc.cpp replaces one routine of MUMPS 5.5 (Ipopt's linear solver) by its symbol, so
-# only when Ipopt's MUMPS is that version (the Debian 12 package).
-find_library(TELEOPSIM_DMUMPS_5_5 NAMES dmumps_seq-5.5)
-if(TELEOPSIM_DMUMPS_5_5)
+if(TELEOPSIM_MUMPS_5_5)
   target_compile_definitions(teleopsim_control PUBLIC TELEOPSIM_MUMPS_5_5)
+  # the executables export the stub, so libdmumps' own calls bind to it with any linker
+  target_link_options(teleopsim_control INTERFACE
+    "LINKER:--export-dynamic-symbol=__dmumps_save_restore_MOD_dmumps_compute_memory_save")
 endif()

@@ -56,10 +56,13 @@ NmpcStatus Classify(Ipopt::ApplicationReturnStatus status, bool budget_stop) {
 
 const NmpcParams& Validated(const NmpcParams& p) {
   if (p.intervals < 1 || !(p.horizon_s > 0.0) || !(p.wheelbase_m > 0.0) || p.max_iterations < 0 ||
-      p.cold_max_iterations < 0 || p.max_consecutive_failures < 1) {
+      p.cold_max_iterations < 0 || p.max_consecutive_failures < 1 || !(p.step_tol >= 0.0) ||
+      !(p.near_limit_share >= 0.0) || !(p.near_limit_step_tol >= 0.0) || !(p.warm_mu_init > 0.0) ||
+      !(p.warm_start_push > 0.0)) {
     throw std::invalid_argument(
         "NmpcParams: intervals >= 1, horizon and wheelbase > 0, iteration caps >= 0, "
-        "max_consecutive_failures >= 1");
+        "max_consecutive_failures >= 1, step tolerances and near_limit_share >= 0, warm_mu_init "
+        "and warm_start_push > 0");
   }
   return p;
 }
@@ -326,7 +329,7 @@ NmpcOutput Nmpc::Solve(const NmpcMeasurement& measurement, const NmpcReference& 
 }
 
 NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                                int max_iterations, bool step_rule) const {
+                                int max_iterations, ProbeStop stop) const {
   if (max_iterations < 0) {
     throw std::invalid_argument("ProbeConverged: max_iterations >= 0");
   }
@@ -342,8 +345,9 @@ NmpcOutput Nmpc::ProbeConverged(const NmpcMeasurement& measurement, const NmpcRe
   PrepareStart(warm, s.plan, s.plan_age + 1, measurement, problem);
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = MakeApplication(s.params);
   SetSolveOptions(*app->Options(), s.params, warm, max_iterations);
-  problem->set_step_tolerance(
-      warm && step_rule ? StepTolerance(s.params, *problem, problem->start()) : 0.0);
+  problem->set_step_tolerance(warm && stop == ProbeStop::kStepRules
+                                  ? StepTolerance(s.params, *problem, problem->start())
+                                  : 0.0);
   const Ipopt::ApplicationReturnStatus ipopt_status = app->OptimizeTNLP(tnlp);
 
   NmpcOutput out;
@@ -403,10 +407,11 @@ Number SysTime() {
 // MUMPS 5.5 ends every call (each analysis, factorisation and solve Ipopt asks for) by sizing a
 // JOB=7 save file, a walk over the instance's ~200 components by name (string compares): ~10 %
 // of a lap here. Nothing saves an instance, and the sizes land only in MUMPS' informational
-// RINFO(7-8); so this definition, bound like the ones above in place of the library's (called
-// through its PLT), reports 0 bytes. Arguments as in MUMPS 5.5's dmumps_save_restore.F: the
-// instance, then the file and structure sizes (INTEGER(8), intent out). control/CMakeLists.txt
-// compiles it only against that version; tests/control/nmpc_test.cpp checks the binding.
+// KEEP8(55-58), RINFO(7-8) and RINFOG(17-18); so this definition, bound like the ones above in
+// place of the library's (called through its PLT), reports 0 bytes. Arguments as in MUMPS 5.5's
+// dmumps_save_restore.F: the instance, then the file and structure sizes (INTEGER(8), intent out).
+// control/CMakeLists.txt compiles it only against that version; tests/control/nmpc_test.cpp checks
+// the binding.
 extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t* file_size,
                                                                      std::int64_t* struc_size) {
   *file_size = 0;

@@ -46,22 +46,22 @@ struct NmpcParams {
   // tolerance is near_limit_step_tol. Replay of a 26 km/h delay-srpt lap
   // (tools/bench/nmpc_replay_bench.cpp), plans within 5 cm of the converged one: one step only
   // 88 %; step_tol 0.2 alone, cap 4: 98.2 % (misses all in G's slide, 20-60 iterations from
-  // converged); step_tol 0.05 everywhere 99.5 % but the median solve takes 2 steps (lap 12x);
-  // this budget 99.6 %, median 0.68 ms, p99 3.9 ms, lap 17x.
-  // A warm plan at mu 1e-5 holds v ~0.01 m/s under a binding V_ref.
-  int max_iterations = 12;       // warm solves
-  int cold_max_iterations = 50;  // cold solves (first, after Reset, after the safe tracker)
-  double tol = 1e-6;             // Ipopt tol (scaled NLP error)
-  // Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
-  // keep its iterate and multipliers almost where they are.
-  double warm_mu_init = 1e-5;         // Ipopt mu_init of a warm solve
-  double warm_start_push = 1e-6;      // Ipopt warm_start_{bound,slack_bound,mult_bound}_{push,frac}
+  // converged); step_tol 0.05 everywhere 99.5 % but the median solve takes 2 steps (a lap 25 %
+  // slower); this budget 99.6 %, median 0.68 ms, p99 3.9 ms, a lap at 17x real time.
+  int max_iterations = 12;            // warm solves
+  int cold_max_iterations = 50;       // cold solves (first, after Reset, after the safe tracker)
+  double tol = 1e-6;                  // Ipopt tol (scaled NLP error)
   double acceptable_tol = 1e-4;       // Ipopt acceptable_tol
   double step_tol = 0.2;              // warm solves stop after a step of at most this; 0 off
   double near_limit_share = 0.6;      // share of the lateral capacity counted as near the limit
   double near_limit_step_tol = 0.02;  // step_tol there; 0 = run to Ipopt's tolerance
   int max_consecutive_failures = 3;   // failed solves in a row before the safe tracker
   double realtime_deadline_ms = 0.0;  // wall-clock budget per solve, ms; 0 = off (experiments)
+  // Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
+  // keep its iterate and multipliers almost where they are. A warm plan at mu 1e-5 holds
+  // v ~0.01 m/s under a binding V_ref.
+  double warm_mu_init = 1e-5;     // Ipopt mu_init of a warm solve (a cold one: Ipopt's 0.1)
+  double warm_start_push = 1e-6;  // Ipopt warm_start_{bound,slack_bound,mult_bound}_{push,frac}
   // Safe tracker (fallback): pure pursuit to the reference point, gentle speed change.
   double safe_speed_mps = 3.0;   // capped by V_ref, m/s
   double safe_accel_mps2 = 2.0;  // bound of its speed change, m/s^2
@@ -130,7 +130,7 @@ struct NmpcStats {
 //
 // Warm start: the last good primal-dual solution shifted by the elapsed intervals (the last input
 // and multipliers duplicated, the new tail integrated), node 0 set to the measurement, its yaw
-// moved by whole turns to the measurement's wrapping; mu_init 1e-5, warm-start pushes 1e-6.
+// moved by whole turns to the measurement's wrapping; mu_init warm_mu_init, pushes warm_start_push.
 // Cold start: the measurement rolled out with zero inputs, Ipopt's own multipliers and mu_init.
 // Fallback on a failed solve: the last good plan shifted by the elapsed intervals; at the
 // max_consecutive_failures-th failure in a row (or with no plan) the safe tracker, pure pursuit
@@ -140,6 +140,12 @@ struct NmpcStats {
 // respect the rate and input bounds exactly even for a capped iterate whose gaps are still open.
 // Results depend only on the inputs' sequence, except in realtime mode (realtime_deadline_ms > 0).
 // Ipopt and MUMPS are not thread-safe: use one controller per thread at most (sweeps: processes).
+// Where Nmpc::ProbeConverged stops a warm solve.
+enum class ProbeStop {
+  kIpoptTolerance,  // converged (or the probe's cap)
+  kStepRules,       // as the controller's budgeted solves: step_tol, near_limit_step_tol
+};
+
 class Nmpc {
  public:
   explicit Nmpc(const NmpcParams& params);
@@ -152,12 +158,12 @@ class Nmpc {
   // Benchmark and analysis hook: the problem the next Solve(measurement, reference) would solve,
   // from the same start (the shifted warm start, or the cold rollout when that solve would be
   // cold), with the controller's options but up to `max_iterations` iterations (warm or cold),
-  // to Ipopt's tolerance or, with `step_rule`, the controller's step tolerances; no realtime
-  // deadline and no forced failure. It uses an Ipopt application and problem of its
-  // own and changes nothing of the controller, so later solves are bit-identical to a run
-  // without probes. The output's fallback is kNone; its path is empty when the probe fails.
+  // to Ipopt's tolerance or, with ProbeStop::kStepRules, the controller's step tolerances; no
+  // realtime deadline and no forced failure. It uses an Ipopt application and problem of its own
+  // and changes nothing of the controller, so later solves are bit-identical to a run without
+  // probes. The output's fallback is kNone; its path is empty when the probe fails.
   NmpcOutput ProbeConverged(const NmpcMeasurement& measurement, const NmpcReference& reference,
-                            int max_iterations, bool step_rule = false) const;
+                            int max_iterations, ProbeStop stop = ProbeStop::kIpoptTolerance) const;
 
   // Flushes the warm start and the failure count (vehicle reset); the next solve is cold.
   void Reset();

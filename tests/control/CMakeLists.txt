@@ -7,3 +7,7 @@ teleopsim_add_test(control_test
   nmpc_test.cpp
   smith_predictor_test.cpp
   LIBS teleopsim_control)
+if(TELEOPSIM_MUMPS_5_5)
+  # the MUMPS stub's test calls MUMPS' C interface itself
+  target_link_libraries(control_test PRIVATE ${TELEOPSIM_DMUMPS_5_5})
+endif()

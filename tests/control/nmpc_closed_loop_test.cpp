@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "control/nmpc.h"
@@ -157,22 +158,26 @@ TEST(NmpcProbe, LeavesTheControllerBitIdentical) {
 }
 
 TEST(NmpcProbe, AtTheControllersCapReproducesTheNextSolve) {
-  // The probe's start is the next solve's: with that solve's own cap (cold first, then warm) it
-  // takes the same steps, bit for bit, in its fresh application.
+  // The probe's start is the next solve's: with that solve's own cap (cold first, then warm) and
+  // step rules it takes the same steps, bit for bit, in its fresh application; without a grip
+  // estimate and with one the circle's turn (5.2 m/s^2) puts near the limit (65 % of 8).
   const Circle circle;
   const NmpcParams params;
-  Nmpc nmpc{params};
-  std::vector<NmpcOutput> probes;
-  const auto before = [&](const NmpcMeasurement& m, const NmpcReference& r) {
-    const bool cold = probes.empty();
-    probes.push_back(
-        nmpc.ProbeConverged(m, r, cold ? params.cold_max_iterations : params.max_iterations, true));
-  };
-  const LoopResult r =
-      RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
-  ASSERT_EQ(probes.size(), r.outputs.size());
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    ExpectBitIdentical(probes[i], r.outputs[i], i);
+  for (const double capacity : {std::numeric_limits<double>::infinity(), 8.0}) {
+    Nmpc nmpc{params};
+    std::vector<NmpcOutput> probes;
+    const auto before = [&](NmpcMeasurement& m, const NmpcReference& r) {
+      m.lateral_capacity = capacity;
+      const bool cold = probes.empty();
+      probes.push_back(nmpc.ProbeConverged(
+          m, r, cold ? params.cold_max_iterations : params.max_iterations, ProbeStop::kStepRules));
+    };
+    const LoopResult r =
+        RunLoop(&nmpc, circle.path, circle.Start(), kConstantSpeed, 100, nullptr, before);
+    ASSERT_EQ(probes.size(), r.outputs.size());
+    for (std::size_t i = 0; i < probes.size(); ++i) {
+      ExpectBitIdentical(probes[i], r.outputs[i], i);
+    }
   }
 }
 

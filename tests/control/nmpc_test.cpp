@@ -2,7 +2,6 @@
 // start, bounds, the fallback chain and the realtime deadline.
 #include "control/nmpc.h"
 
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <IpIpoptApplication.hpp>
@@ -10,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <functional>
 #include <limits>
 #include <numbers>
@@ -27,14 +25,17 @@
 #include "tests/control/reference_path.h"
 
 #ifdef TELEOPSIM_MUMPS_5_5
-extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t*,
-                                                                     std::int64_t*);
+#include <dmumps_c.h>
 #endif
 
 namespace teleopsim::control {
 namespace {
 
 using namespace testing_nmpc;
+
+#ifdef TELEOPSIM_MUMPS_5_5
+constexpr MUMPS_INT kMumpsUseCommWorld = -987654;  // MUMPS' sequential "communicator"
+#endif
 
 // --- The TNLP -------------------------------------------------------------------------------
 
@@ -294,20 +295,24 @@ TEST(NmpcModel, TheGripLimitCapsTheTurnAndSlowerTurnsTighter) {
 }
 
 TEST(NmpcModel, GripShareIsTheGripFactorsLargestArgument) {
-  // Constant steering, braking: the speed falls, so the first interval asks the most, its
-  // capacity shared with the braking as in the model's friction circle.
+  // Constant steering: braking, the first interval asks the most; driving, the last (its start,
+  // at v + a (N - 1) h); each with its capacity shared as in the model's friction circle.
   const NmpcParams params;
   NmpcProblem problem(params);
-  const double v = 8.0, delta = 0.2, capacity = 6.0, accel = -3.0;
+  const double v = 8.0, delta = 0.2, capacity = 6.0;
   const double tan_beta = params.cg_to_rear_m / params.wheelbase_m * std::tan(delta);
   const double curvature =
       std::tan(delta) / params.wheelbase_m / std::sqrt(1.0 + tan_beta * tan_beta);
+  const auto expected = [&](double speed, double accel) {
+    return speed * speed * curvature / capacity * (1.0 + (accel / capacity) * (accel / capacity));
+  };
   problem.SetData({{0.0, 0.0, 0.0}, v, delta, 0.0, 0.0, capacity}, {{}, 10.0});
   NmpcIterate& plan = problem.start();
-  problem.Rollout({0.0, accel}, &plan);
-  const double share = v * v * curvature / capacity;
-  EXPECT_NEAR(problem.GripShare(plan), share * (1.0 + (accel / capacity) * (accel / capacity)),
-              1e-12);
+  problem.Rollout({0.0, -3.0}, &plan);
+  EXPECT_NEAR(problem.GripShare(plan), expected(v, -3.0), 1e-12);
+  problem.Rollout({0.0, 2.0}, &plan);
+  const double last_speed = v + 2.0 * (problem.intervals() - 1) * problem.dt();
+  EXPECT_NEAR(problem.GripShare(plan), expected(last_speed, 2.0), 1e-12);
   problem.SetData({{0.0, 0.0, 0.0}, v, delta, 0.0, 0.0, std::numeric_limits<double>::infinity()},
                   {{}, 10.0});
   EXPECT_EQ(problem.GripShare(plan), 0.0);  // the plain kinematic model has no limit
@@ -541,12 +546,32 @@ TEST(Nmpc, IpoptCpuTimeReadsZero) {
 }
 
 #ifdef TELEOPSIM_MUMPS_5_5
-TEST(Nmpc, MumpsSaveSizeEstimateBindsToTheStub) {
-  // The dynamic linker resolves the routine to control/nmpc.cpp's definition, which libdmumps'
-  // own calls (through its PLT) then reach: the first in the lookup order is the executable's.
-  ASSERT_NE(dlopen("libdmumps_seq-5.5.so", RTLD_NOW | RTLD_NOLOAD), nullptr);
-  EXPECT_EQ(dlsym(RTLD_DEFAULT, "__dmumps_save_restore_MOD_dmumps_compute_memory_save"),
-            reinterpret_cast<void*>(&__dmumps_save_restore_MOD_dmumps_compute_memory_save));
+TEST(Nmpc, MumpsSaveSizeEstimateReadsZero) {
+  // control/nmpc.cpp replaces MUMPS 5.5's save-file sizing: after an analysis through MUMPS' C
+  // interface (a 2 x 2 symmetric system) the size it reports, RINFO(7) in MB, is exactly 0 (the
+  // library's own routine gives 0.011 MB here).
+  DMUMPS_STRUC_C id{};
+  id.job = -1;  // initialise
+  id.par = 1;
+  id.sym = 2;
+  id.comm_fortran = kMumpsUseCommWorld;
+  dmumps_c(&id);
+  id.icntl[0] = id.icntl[1] = id.icntl[2] = -1;  // no output streams
+  id.icntl[3] = 0;
+  MUMPS_INT rows[] = {1, 2, 2};
+  MUMPS_INT cols[] = {1, 1, 2};
+  double values[] = {4.0, 1.0, 3.0};
+  id.n = 2;
+  id.nnz = 3;
+  id.irn = rows;
+  id.jcn = cols;
+  id.a = values;
+  id.job = 1;  // analysis
+  dmumps_c(&id);
+  EXPECT_EQ(id.infog[0], 0);
+  EXPECT_EQ(id.rinfo[6], 0.0);
+  id.job = -2;  // release
+  dmumps_c(&id);
 }
 #endif
 
