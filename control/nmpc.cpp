@@ -410,8 +410,8 @@ Number SysTime() {
 // KEEP8(55-58), RINFO(7-8) and RINFOG(17-18); so this definition, bound like the ones above in
 // place of the library's (called through its PLT), reports 0 bytes. Arguments as in MUMPS 5.5's
 // dmumps_save_restore.F: the instance, then the file and structure sizes (INTEGER(8), intent out).
-// control/CMakeLists.txt compiles it only against that version; tests/control/nmpc_test.cpp checks
-// the binding.
+// cmake/Dependencies.cmake enables it only when Ipopt links that version; tests/control/
+// nmpc_test.cpp checks that MUMPS then reports a size of 0.
 extern "C" void __dmumps_save_restore_MOD_dmumps_compute_memory_save(void*, std::int64_t* file_size,
                                                                      std::int64_t* struc_size) {
   *file_size = 0;
