@@ -23,11 +23,32 @@ add_library(teleopsim_options INTERFACE)
 target_compile_options(teleopsim_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -ffp-contract=off $<$<BOOL:${TELEOPSIM_WERROR}>:-Werror>)
 target_include_directories(teleopsim_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-# Assets are found relative to the source tree unless TELEOPSIM_ASSETS overrides it at run time.
-target_compile_definitions(teleopsim_options INTERFACE
-  TELEOPSIM_ASSET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets"
-  TELEOPSIM_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-  TELEOPSIM_VERSION="${PROJECT_VERSION}")
+
+# The binaries find their data relative to themselves (app/data_dir.h): bin/../share/teleopsim.
+# The build tree gets the installed layout as links into the source tree.
+set(TELEOPSIM_DATA_DESTINATION share/teleopsim)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/assets
+     ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION}/assets SYMBOLIC)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/tools/report.py
+     ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION}/report.py SYMBOLIC)
+install(DIRECTORY assets/ DESTINATION ${TELEOPSIM_DATA_DESTINATION}/assets)
+install(PROGRAMS tools/report.py DESTINATION ${TELEOPSIM_DATA_DESTINATION})
+
+# The version and git revision, baked in at build time (app/version.h); rewritten only when the
+# revision changes.
+find_package(Git QUIET)
+set(TELEOPSIM_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/version.cpp)
+add_custom_target(teleopsim_version_source ALL
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${TELEOPSIM_VERSION_SOURCE} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/WriteVersion.cmake
+  BYPRODUCTS ${TELEOPSIM_VERSION_SOURCE}
+  COMMENT "teleopsim: version ${PROJECT_VERSION}, git revision"
+  VERBATIM)
+add_library(teleopsim_version STATIC ${TELEOPSIM_VERSION_SOURCE})
+add_dependencies(teleopsim_version teleopsim_version_source)
+target_link_libraries(teleopsim_version PUBLIC teleopsim_options)
 
 add_subdirectory(physics)
 add_subdirectory(control)
@@ -39,3 +60,20 @@ endif()
 if(TELEOPSIM_BUILD_BENCHMARKS)
   add_subdirectory(tools/bench)
 endif()
+
+# `cpack -G DEB` in the release tree: teleopsim_<version>_amd64.deb. The shared libraries'
+# packages are computed by dpkg-shlibdeps; what the binary runs (ffmpeg for video, python3 with
+# matplotlib and numpy for the report) is declared here.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME teleopsim)
+set(CPACK_PACKAGE_VENDOR "teleopsim developers")
+set(CPACK_PACKAGE_CONTACT "teleopsim developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "vehicle teleoperation under network delay: SRPT vs the Smith predictor, simulated")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "ffmpeg, python3, python3-matplotlib, python3-numpy")
+set(CPACK_RESOURCE_FILE_LICENSE ${CMAKE_CURRENT_SOURCE_DIR}/LICENSE)
+include(CPack)

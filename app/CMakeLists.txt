@@ -9,6 +9,7 @@ add_library(teleopsim_app STATIC
   config_schema.cpp
   config_text.cpp
   csv_cursor.cpp
+  data_dir.cpp
   human_input.cpp
   maneuver.cpp
   maneuver_keys.cpp
@@ -24,7 +25,7 @@ add_library(teleopsim_app STATIC
   track_report.cpp
   vehicle_keys.cpp)
 target_link_libraries(teleopsim_app
-  PUBLIC teleopsim_options teleopsim_physics teleopsim_control teleopsim_render
+  PUBLIC teleopsim_options teleopsim_version teleopsim_physics teleopsim_control teleopsim_render
          tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11)
 
 # The commands of the teleopsim binary; the video and re-render ones draw headless through OSMesa.
@@ -41,5 +42,6 @@ target_link_libraries(teleopsim_cli PUBLIC teleopsim_app teleopsim_render_osmesa
 
 add_executable(teleopsim main.cpp)
 target_link_libraries(teleopsim PRIVATE teleopsim_cli)
+install(TARGETS teleopsim RUNTIME DESTINATION bin)
 
 add_subdirectory(gui)

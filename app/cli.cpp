@@ -16,6 +16,7 @@
 #include "app/maneuver_keys.h"
 #include "app/track_report.h"
 #include "app/vehicle_keys.h"
+#include "app/version.h"
 #include "physics/track.h"
 
 namespace teleopsim::app {
@@ -74,7 +75,8 @@ int RunConfig(const ConfigOptions& options, bool list) {
 
 int RunCli(int argc, char** argv) {
   CLI::App app{"teleopsim: vehicle teleoperation under network delay (SRPT vs Smith predictor)"};
-  app.set_version_flag("--version", std::string("teleopsim ") + TELEOPSIM_VERSION);
+  app.set_version_flag(
+      "--version", "teleopsim " + std::string(Version()) + " (" + std::string(Revision()) + ")");
   app.require_subcommand(1);
 
   ConfigOptions track_options;

@@ -1,19 +1,11 @@
 #include "app/config_keys.h"
 
-#include <cstdlib>
-
+#include "app/data_dir.h"
 #include "app/maneuver_keys.h"
 #include "app/run_keys.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app {
-
-std::filesystem::path AssetDir() {
-  if (const char* env = std::getenv("TELEOPSIM_ASSETS"); env != nullptr && *env != '\0') {
-    return std::filesystem::absolute(env).lexically_normal();
-  }
-  return std::filesystem::path(TELEOPSIM_ASSET_DIR).lexically_normal();
-}
 
 ConfigSchema BuildSchema() {
   ConfigSchema schema;

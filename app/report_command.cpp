@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "app/config_keys.h"
 #include "app/config_options.h"
+#include "app/data_dir.h"
 #include "app/process_pool.h"
 #include "app/track_report.h"
 #include "app/vehicle_keys.h"
@@ -27,7 +28,7 @@ int Report(const ReportOptions& o) {
     throw std::runtime_error("'" + o.sweep.string() +
                              "' is not a sweep directory (no summary.csv or config.resolved.toml)");
   }
-  const fs::path script = fs::path(TELEOPSIM_SOURCE_DIR) / "tools/report.py";
+  const fs::path script = ReportScript();
   if (!fs::exists(script))
     throw std::runtime_error("missing " + script.string());
   // Debian's python3 has the packages tools/setup installs; a pyenv or venv python3 first on

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "app/config_keys.h"
+#include "app/data_dir.h"
 #include "app/float_keys.h"
 
 namespace teleopsim::app {

@@ -4,24 +4,9 @@
 #include <cstdio>
 
 #include "app/atomic_file.h"
+#include "app/version.h"
 
 namespace teleopsim::app {
-
-std::string SourceRevision() {
-  const std::string command = std::string("git -C '") + TELEOPSIM_SOURCE_DIR +
-                              "' describe --always --dirty --abbrev=12 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr)
-    return "unknown";
-  char buffer[128] = {};
-  const bool ok = std::fgets(buffer, sizeof buffer, pipe) != nullptr;
-  pclose(pipe);
-  std::string revision = ok ? buffer : "unknown";
-  while (!revision.empty() && (revision.back() == '\n' || revision.back() == '\r')) {
-    revision.pop_back();
-  }
-  return revision.empty() ? "unknown" : revision;
-}
 
 namespace {
 
@@ -73,7 +58,7 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
                  {"safe_tracker", n.safe_tracker},
                  {"cold_starts", n.cold_starts}};
   }
-  s["versions"] = {{"teleopsim", TELEOPSIM_VERSION}, {"revision", SourceRevision()}};
+  s["versions"] = {{"teleopsim", Version()}, {"revision", Revision()}};
 
   out.timing["wall_s"] = result.timing.wall_s;
   out.timing["sim_s"] = result.timing.sim_s;

@@ -24,7 +24,4 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
 void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
                        const RunResult& result, const Config& config);
 
-// "git describe" of the source tree, or "unknown"
-std::string SourceRevision();
-
 }  // namespace teleopsim::app

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "app/config_keys.h"
+#include "app/data_dir.h"
 
 namespace teleopsim::app {
 namespace {

@@ -8,6 +8,7 @@ function(teleopsim_add_test name)
   target_link_libraries(${name} PRIVATE teleopsim_options ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     TELEOPSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    TELEOPSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets"
     TELEOPSIM_BINARY="$<TARGET_FILE:teleopsim>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
@@ -21,3 +22,12 @@ add_subdirectory(render)
 find_program(TELEOPSIM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME tools.report_selftest
          COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/report.py --selftest)
+
+# tools/: the dependency check catches an undeclared package; an installed tree runs on its own
+add_test(NAME tools.check_deps_selftest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_deps_test.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+add_test(NAME tools.install
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(tools.install PROPERTIES SKIP_RETURN_CODE 77 LABELS install)

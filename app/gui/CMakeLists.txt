@@ -13,4 +13,5 @@ if(TELEOPSIM_BUILD_GUI)
   add_executable(teleopsim-gui gui_main.cpp glfw_context.cpp)
   # libGL provides the renderer's GL entry points here; libOSMesa must never be linked
   target_link_libraries(teleopsim-gui PRIVATE teleopsim_gui PkgConfig::GLFW OpenGL::GL CLI11::CLI11)
+  install(TARGETS teleopsim-gui RUNTIME DESTINATION bin)
 endif()

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/config_keys.h"
+#include "app/data_dir.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app::gui {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "app/config_keys.h"
+#include "app/data_dir.h"
 #include "app/vehicle_keys.h"
 
 namespace teleopsim::app {

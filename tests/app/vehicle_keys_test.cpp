@@ -16,6 +16,7 @@
 
 #include "app/config.h"
 #include "app/config_keys.h"
+#include "app/data_dir.h"
 #include "physics/vehicle_params.h"
 #include "tests/temp_dir_test.h"
 

@@ -7,3 +7,4 @@ add_executable(teleopsim-bench
   vehicle_bench.cpp)
 target_link_libraries(teleopsim-bench PRIVATE teleopsim_cli
                       benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(teleopsim-bench PRIVATE TELEOPSIM_ASSET_DIR="${CMAKE_SOURCE_DIR}/assets")
