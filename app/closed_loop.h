@@ -85,7 +85,7 @@ inline bool FrameDue(double t_frame, double t) {
   return t + 1e-9 >= t_frame;
 }
 
-// The timeseries columns of DESIGN.md section 8, in order.
+// The timeseries columns of docs/design.md section 8.4, in order.
 extern const char* const kTimeseriesHeader;
 
 // The person's steering value in the human modes, in [-1, 1], asked at every operator tick
@@ -95,8 +95,8 @@ using HumanSteer = std::function<double(double t)>;
 // human_input.csv: the person's steering value at every operator tick of a human mode.
 inline constexpr const char* kHumanInputHeader = "t,steer\n";
 
-// One closed-loop run of the settings' mode over the track (DESIGN.md sections 1 and 8): the
-// multi-rate loop over the 1 ms plant step, advanced a step at a time (the GUI) or to the end
+// One closed-loop run of the settings' mode over the track (docs/design.md sections 1 and 8):
+// the multi-rate loop over the 1 ms plant step, advanced a step at a time (the GUI) or to the end
 // (RunClosedLoop). `profile` times every phase. The track must outlive the run. The human modes
 // need `human`; the others ignore it. Throws std::invalid_argument for a human mode without it.
 class ClosedLoopRun {

@@ -9,9 +9,9 @@
 
 namespace teleopsim::app {
 
-// The run directory of DESIGN.md section 8. Deterministic files (summary.json, regions.csv,
-// timeseries.csv, config.resolved.toml) depend only on the inputs and seed; wall-clock figures go
-// to timing.json alone.
+// The run directory of docs/design.md section 8.4. Deterministic files (summary.json,
+// regions.csv, timeseries.csv, config.resolved.toml) depend only on the inputs and seed;
+// wall-clock figures go to timing.json alone.
 struct RunOutput {
   nlohmann::ordered_json summary;
   std::string regions_csv;  // region,s_start,s_end,rms_cte_m,max_cte_m,time_s,mean_speed_mps,reset

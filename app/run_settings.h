@@ -14,7 +14,7 @@
 
 namespace teleopsim::app {
 
-// The eight teleoperation modes of the paper (section IV), DESIGN.md section 2.
+// The eight teleoperation modes of the paper (section IV), docs/design.md section 2.
 enum class Mode {
   kNoDelayLookahead,
   kDelayLookahead,

@@ -90,8 +90,8 @@ std::string Read(const fs::path& file) {
   return s.str();
 }
 
-// one row per mode x speed x seed x region (and `lap`), DESIGN.md section 8; with the delay
-// scale after the seed for the delay study
+// one row per mode x speed x seed x region (and `lap`), docs/design.md section 8.5; with the
+// delay scale after the seed for the delay study
 std::string SummaryCsv(const std::vector<Cell>& cells, bool delay_study) {
   std::string csv = delay_study ? "mode,speed_kmh,seed,delay_scale,region,rms_cte_m,max_cte_m,"
                                   "time_s,mean_speed_mps,reset\n"

@@ -20,7 +20,7 @@
 
 namespace teleopsim::app {
 
-// What `run` and `render` draw of a run, at exact simulated times (DESIGN.md section 9).
+// What `run` and `render` draw of a run, at exact simulated times (docs/design.md section 9).
 struct VideoOptions {
   std::optional<std::filesystem::path> video;  // empty path: OUT/video.mp4
   bool frames = false;                         // OUT/frames/NNNNNN.png and OUT/frames/index.csv

@@ -18,8 +18,8 @@ concept StampedMessage = requires(const Message& m) {
   { m.stamp } -> std::convertible_to<double>;
 };
 
-// A one-way link whose receiver keeps the newest message (DESIGN.md section 1): the downlink
-// (vehicle -> operator, StateFrame) or the uplink (operator -> vehicle, Command).
+// A one-way link whose receiver keeps the newest message (docs/design.md section 1.2): the
+// downlink (vehicle -> operator, StateFrame) or the uplink (operator -> vehicle, Command).
 // | rate   | Send: the sender's, 30 Hz on both links                                    |
 // |        | Receive: the receiver's, operator 30 Hz (downlink), vehicle 1 kHz (uplink) |
 // | input  | Send: a message and its send time, s; Receive: the current time, s         |

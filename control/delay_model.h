@@ -7,8 +7,9 @@
 
 namespace teleopsim::control {
 
-// One-way network transit delays (DESIGN.md section 5, paper sections II-A and III): constant,
-// GEV (the paper's downlink) or replayed from a measured trace, with optional independent loss.
+// One-way network transit delays (docs/design.md section 5, paper sections II-A and III):
+// constant, GEV (the paper's downlink) or replayed from a measured trace, with optional
+// independent loss.
 
 enum class DelayKind { kConstant, kGev, kTrace };
 

@@ -27,13 +27,13 @@ struct DisturbanceEstimatorParams {
   double min_speed_mps = 1.0;  // below it the offsets fade: kinematics hold at a crawl
   bool estimate_capacity = true;
   // Dry road: the sedan's steady-circle maximum, `teleopsim maneuver steady-circle` 9.58 m/s^2
-  // (0.98 mu g; the vehicle reference expects 0.85-0.95 mu g), a little under it.
+  // (0.98 mu g; docs/design.md section 4.8 expects 0.85-0.95 mu g), a little under it.
   double nominal_capacity_mps2 = 9.5;
   double min_capacity_mps2 = 1.5;  // floor of the estimate (mu ~0.15), m/s^2
   double capacity_drop_time_s = 0.2;
   double capacity_recover_time_s = 3.0;  // ~20 m at 26 km/h, longer than a low-mu turn's exit
-  // The car's linear understeer at the road wheel: the steady-circle figure of the vehicle
-  // reference (2.5 deg/g; `teleopsim maneuver steady-circle` measures the sedan at 2.49).
+  // The car's linear understeer at the road wheel: the steady-circle figure of docs/design.md
+  // section 4.7 (2.5 deg/g; `teleopsim maneuver steady-circle` measures the sedan at 2.49).
   double understeer_deg_per_g = 2.5;
   double min_demand_mps2 = 1.0;  // below it the capacity is not observed
   // Achieving this share of the demand is still the linear range (understeer and compliance

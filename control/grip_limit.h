@@ -5,9 +5,9 @@
 
 namespace teleopsim::control {
 
-// The NMPC's friction limit (DESIGN.md section 7 allows a friction estimate from the car's own
-// sensors): the lateral acceleration a kinematic single track demands, q = v^2 kappa, is what the
-// tyres deliver up to a capacity a_max and saturates beyond it,
+// The NMPC's friction limit (docs/design.md section 7.3; the capacity is estimated from the car's
+// own sensors, section 7.2): the lateral acceleration a kinematic single track demands,
+// q = v^2 kappa, is what the tyres deliver up to a capacity a_max and saturates beyond it,
 //   a = q / (1 + (q / a_max)^4)^(1/4),
 // smooth, odd, monotone, within 1.5 % of q up to half the capacity and tending to +-a_max. The
 // fourth power keeps the dry-road model kinematic (region A at 26 km/h uses 40 % of the dry

@@ -6,8 +6,8 @@
 
 namespace teleopsim::control {
 
-// Nominal vehicle of the operator-side models (DESIGN.md section 6): what the operator side
-// believes about the car. It knows nothing of wind, mu or tyre slip.
+// Nominal vehicle of the operator-side models (docs/design.md section 6.3): what the operator
+// side believes about the car. It knows nothing of wind, mu or tyre slip.
 struct KinematicModelParams {
   double wheelbase_m = 2.7;             // L, m
   double cg_to_rear_m = 1.4;            // lR, CG to rear axle, m

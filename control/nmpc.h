@@ -9,10 +9,10 @@
 
 namespace teleopsim::control {
 
-// On-board NMPC of SRPT (paper section II-C, DESIGN.md section 7). Scaling: each weight is 1 / (the
-// error one unit of cost stands for)^2, the stage terms integrated over the 1 s horizon, so a
-// 0.1 m lateral or 0.1 rad heading miss (cost 1) outweighs holding 0.3 rad/s of steering rate for
-// the whole horizon (cost 0.9). The longitudinal weight is low because a delayed reference lies
+// On-board NMPC of SRPT (paper section II-C, docs/design.md section 7). Scaling: each weight is
+// 1 / (the error one unit of cost stands for)^2, the stage terms integrated over the 1 s horizon,
+// so a 0.1 m lateral or 0.1 rad heading miss (cost 1) outweighs holding 0.3 rad/s of steering rate
+// for the whole horizon (cost 0.9). The longitudinal weight is low because a delayed reference lies
 // V * tau beyond the horizon's reach; it still pulls the car forward, and speed slows only where
 // the lateral and heading terms gain by it.
 struct NmpcParams {
@@ -57,9 +57,9 @@ struct NmpcParams {
   double near_limit_step_tol = 0.02;  // step_tol there; 0 = run to Ipopt's tolerance
   int max_consecutive_failures = 3;   // failed solves in a row before the safe tracker
   double realtime_deadline_ms = 0.0;  // wall-clock budget per solve, ms; 0 = off (experiments)
-  // Warm start (DESIGN.md section 7, measured): start near the previous solution's barrier and
-  // keep its iterate and multipliers almost where they are. A warm plan at mu 1e-5 holds
-  // v ~0.01 m/s under a binding V_ref.
+  // Warm start (docs/design.md section 7.5, measured): start near the previous solution's
+  // barrier and keep its iterate and multipliers almost where they are. A warm plan at mu 1e-5
+  // holds v ~0.01 m/s under a binding V_ref.
   double warm_mu_init = 1e-5;     // Ipopt mu_init of a warm solve (a cold one: Ipopt's 0.1)
   double warm_start_push = 1e-6;  // Ipopt warm_start_{bound,slack_bound,mult_bound}_{push,frac}
   // Safe tracker (fallback): pure pursuit to the reference point, gentle speed change.

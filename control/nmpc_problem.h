@@ -17,8 +17,8 @@ struct NmpcIterate {
   std::vector<double> lambda;   // constraint multipliers
 };
 
-// The NMPC's NLP as an Ipopt TNLP (DESIGN.md section 7), multiple shooting over N intervals of
-// h = horizon / N.
+// The NMPC's NLP as an Ipopt TNLP (docs/design.md section 7.4), multiple shooting over N
+// intervals of h = horizon / N.
 //
 // Variables w = [x_0, u_0, x_1, u_1, ..., x_{N-1}, u_{N-1}, x_N], 7 N + 5 (355 for N = 50):
 //   node state x = [X, Y, yaw, v, delta] (CG pose in W, CG speed, road-wheel angle),

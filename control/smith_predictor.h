@@ -16,7 +16,7 @@ struct SmithPredictorParams {
   bool reinitialise = false;   // re-initialise the model from each frame instead of running it free
 };
 
-// Operator-side Smith predictor, classic form (paper section II-B, DESIGN.md section 6).
+// Operator-side Smith predictor, classic form (paper section II-B, docs/design.md section 6.3).
 // | rate   | every operator tick, 30 Hz                                                        |
 // | input  | the newest received StateFrame (stamp t_f, delayed by the downlink); the commands |
 // |        | sent (CommandSent), each acting tau1 after it was sent                            |

@@ -7,7 +7,7 @@ namespace teleopsim::physics {
 
 // Aerodynamic loads from the wind relative to the car, with coefficients tabulated against the
 // relative-wind (yaw) angle up to 90 deg: at 4-7 m/s in a 20 m/s gust the angle is 70-80 deg,
-// where a linear slope is meaningless. Values: ../shared/notes/vehicle-reference.md (typ).
+// where a linear slope is meaningless. Values: docs/design.md section 4.8 (typ).
 struct AeroParams {
   double frontal_area_m2 = 2.2;  // reference area A, m^2
   double ref_length_m = 2.7;     // reference length l for moments (wheelbase), m

@@ -76,8 +76,9 @@ double MagicFormula(const Curve& m, double s) {
   return m.d * std::sin(m.c * std::atan(bs - m.e * (bs - std::atan(bs))));
 }
 
-// The friction ellipse of the notes, beta = acos(|kappa| / hypot(kappa, sin alpha)), with
-// tan(beta) = |sin alpha| / |kappa| substituted and the common factors cancelled:
+// The friction ellipse of docs/design.md section 4.8, beta = acos(|kappa| / hypot(kappa,
+// sin alpha)), with tan(beta) = |sin alpha| / |kappa| substituted and the common factors
+// cancelled:
 //   Fx = Fx0 mu_x,c / mu_x,act = Fx0 Dy |kappa| / hypot(Dy |kappa|, |Fx0| |sin alpha|)
 //   Fy = Fy0 mu_y,c / mu_y,act = Fy0 Dx |sin alpha| / hypot(Dx |sin alpha|, |Fy0| |kappa|)
 // This form has no division by mu_act, kappa or cos(beta). Where a denominator vanishes the
@@ -142,8 +143,8 @@ double NativeLateralPeakFriction(const TyreParams& params, double fz) {
 }
 
 // PAC2002 (MF-Tyre 5.2) form without camber: sigma_alpha = PTY1 sin(2 atan(Fz / (PTY2 Fz0')))
-// R0 LFZO. It gives 0.483 m at 3970 N and 0.504 m at 4275 N, the ~0.48-0.50 m of the notes;
-// without the LFZO factor it would be 0.60-0.62 m.
+// R0 LFZO. It gives 0.483 m at 3970 N and 0.504 m at 4275 N, the ~0.48-0.50 m of
+// docs/design.md section 4.8; without the LFZO factor it would be 0.60-0.62 m.
 double LateralRelaxationLength(const TyreParams& params, double fz) {
   const double fz0 = NominalLoad(params);
   const double sigma = params.pty1 * SinTwiceAtan(std::max(fz, 0.0) / (params.pty2 * fz0)) *

@@ -2,9 +2,9 @@
 
 namespace teleopsim::physics {
 
-// Tyre model (DESIGN.md section 4, notes/vehicle-reference.md): Magic Formula pure slip in the
-// PAC2002 / MF 5.2 form, friction-ellipse combined slip, first-order relaxation of both slips and
-// extra damping at low speed.
+// Tyre model (docs/design.md sections 4.2 and 4.8): Magic Formula pure slip in the PAC2002 /
+// MF 5.2 form, friction-ellipse combined slip, first-order relaxation of both slips and extra
+// damping at low speed.
 //
 // Sign convention (ours, not ISO), in the wheel frame at the contact point (x forward, y left):
 // slip ratio kappa = (R_e omega - Vx) / |Vx|, positive when driving, and Fx = +MF_x(kappa);

@@ -9,7 +9,7 @@ namespace teleopsim::physics {
 
 // Parameters of the 14-dof car: an immutable model, loaded once (assets/vehicles/*.toml through
 // the vehicle.* configuration keys). Defaults: the paper's car (tab:vehicleParameters) completed
-// with typical values for a mid-size FWD sedan (DESIGN.md section 4).
+// with typical values for a mid-size FWD sedan (docs/design.md sections 4 and 13).
 
 struct AxleSuspensionParams {
   double spring_rate_npm = 28.3e3;       // wheel rate of one corner spring, N/m (~1.35 Hz ride)

@@ -5,7 +5,7 @@ Usage:
   tools/report.py SWEEP      writes SWEEP/report/{*.png,report.md,report.html}
   tools/report.py --selftest builds a tiny synthetic sweep in a temp dir and checks the report
 
-Inputs (DESIGN.md section 8): SWEEP/summary.csv (required), SWEEP/delay_scale.csv (optional),
+Inputs (docs/design.md section 8.5): SWEEP/summary.csv (required), SWEEP/delay_scale.csv (optional),
 SWEEP/runs/<mode>_<speed>kmh_seed<N>[_ds<scale>]/timeseries.csv, SWEEP/report/track/*
 (centerline.csv, regions.csv, steer_rate.csv, track.json) and SWEEP/report/tuning/tuning_*.csv.
 Every figure whose inputs are missing is skipped and the report says so; only a missing summary.csv

@@ -1,4 +1,5 @@
-// The validation maneuvers against the figures of the vehicle issue and notes/vehicle-reference.md.
+// The validation maneuvers against the figures of the vehicle issue and docs/design.md
+// section 4.7.
 #include "app/maneuver.h"
 
 #include <gtest/gtest.h>

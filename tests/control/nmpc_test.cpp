@@ -1,4 +1,4 @@
-// The on-board NMPC (DESIGN.md section 7): the TNLP's derivatives, the prediction model, warm
+// The on-board NMPC (docs/design.md section 7): the TNLP's derivatives, the prediction model, warm
 // start, bounds, the fallback chain and the realtime deadline.
 #include "control/nmpc.h"
 

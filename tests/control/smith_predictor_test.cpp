@@ -1,5 +1,5 @@
 // The nominal kinematic model and the operator-side Smith predictor (paper section II-B,
-// DESIGN.md section 6).
+// docs/design.md section 6.3).
 #include "control/smith_predictor.h"
 
 #include <gtest/gtest.h>
@@ -131,9 +131,9 @@ struct LoopResult {
   int stale_frames = 0;  // frames that arrived after a newer one, so were never used
 };
 
-// The closed loop of DESIGN.md section 1 around the predictor: 30 Hz frames with a pseudo-random
-// downlink delay, the operator at 30 Hz using the newest arrived frame, commands acting tau1 later.
-// Each prediction is compared with the plant's pose at t_now + tau1.
+// The closed loop of docs/design.md section 1 around the predictor: 30 Hz frames with a
+// pseudo-random downlink delay, the operator at 30 Hz using the newest arrived frame, commands
+// acting tau1 later. Each prediction is compared with the plant's pose at t_now + tau1.
 LoopResult RunLoop(const LoopConfig& config) {
   const KinematicState start{{3.0, -2.0, 0.4}, 6.5, 0.0};
   SmithPredictor predictor(config.predictor);

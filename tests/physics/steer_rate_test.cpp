@@ -1,4 +1,4 @@
-// The paper's steer-rate property (fig:10_steerRateRequirement, DESIGN.md section 3).
+// The paper's steer-rate property (fig:10_steerRateRequirement, docs/design.md section 3).
 #include "physics/steer_rate.h"
 
 #include <gtest/gtest.h>

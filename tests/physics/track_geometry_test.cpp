@@ -125,7 +125,7 @@ TEST(PaperTrack, LengthRegionsAndContinuity) {
   }
 }
 
-// Smallest radius and its mu per region: the friction-demand design of DESIGN.md section 3.
+// Smallest radius and its mu per region: the friction-demand design of docs/design.md section 3.
 TEST(PaperTrack, CornersAndSurfaces) {
   const Track track = Track::Load(kAssets / "tracks/paper.toml");
   struct Expect {

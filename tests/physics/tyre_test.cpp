@@ -1,5 +1,5 @@
-// The tyre model against the reference figures of notes/vehicle-reference.md (DESIGN.md
-// section 4): Magic Formula pure slip, friction ellipse, relaxation and low-speed behaviour.
+// The tyre model against the reference figures of docs/design.md section 4.8: Magic Formula
+// pure slip, friction ellipse, relaxation and low-speed behaviour.
 #include "physics/tyre.h"
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ constexpr double kStiffnessTol = 1e-6;
 constexpr double kFrictionTol = 1e-9;
 // Results that differ only by rounding of the same arithmetic, in their own units.
 constexpr double kRoundingTol = 1e-12;
-// Our closed-form ellipse against the notes' acos/tan form: both round at ~1e-16 relative, but
+// Our closed-form ellipse against the reference's acos/tan form: both round at ~1e-16 relative, but
 // tan(beta) amplifies that near beta = pi/2; relative to Fz.
 constexpr double kEllipseFormTol = 1e-9;
 // Combined force with the other slip at 1e-12 against the pure force: the change is ~K 1e-12,
@@ -95,7 +95,8 @@ Peak LateralPeak(const TyreParams& p, double fz, double mu) {
                   0.5 * std::numbers::pi);
 }
 
-// The friction ellipse exactly as written in the notes, valid away from its singularities.
+// The friction ellipse exactly as docs/design.md section 4.8 writes it, valid away from its
+// singularities.
 TyreForce NotesEllipse(const TyreParams& p, double fz, double mu, double kappa, double alpha) {
   const double fx0 = PureLongitudinalForce(p, fz, mu, kappa);
   const double fy0 = PureLateralForce(p, fz, mu, alpha);

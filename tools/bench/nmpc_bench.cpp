@@ -1,6 +1,6 @@
-// Cost of the on-board NMPC (DESIGN.md section 7) in a synthetic closed loop: the NMPC at 50 Hz
-// drives the kinematic model at 26 km/h for 20 s along a curvy path, references 1 s ahead: a
-// circle of R 10 m entered in its steady state, then a slalom at ~80 % of the steering rate.
+// Cost of the on-board NMPC (docs/design.md section 7.7) in a synthetic closed loop: the NMPC at
+// 50 Hz drives the kinematic model at 26 km/h for 20 s along a curvy path, references 1 s ahead:
+// a circle of R 10 m entered in its steady state, then a slalom at ~80 % of the steering rate.
 // Targets (experiment configuration, arg cap 0): median <= 1.5 ms, p99 <= 6 ms, >= 99.5 %
 // converged or capped. Wall-clock figures only: nothing here feeds back into a result.
 #include <benchmark/benchmark.h>
