@@ -24,7 +24,7 @@ target_compile_options(teleopsim_options INTERFACE -Wall -Wextra -Wpedantic -Wsh
   -Wno-sign-conversion -ffp-contract=off $<$<BOOL:${TELEOPSIM_WERROR}>:-Werror>)
 target_include_directories(teleopsim_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
-# The binaries find their data relative to themselves (app/data_dir.h): bin/../share/teleopsim.
+# The binaries find their data next to themselves (app/config/data_dir.h): bin/../share/teleopsim.
 # The build tree gets the installed layout as links into the source tree.
 set(TELEOPSIM_DATA_DESTINATION share/teleopsim)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION})
@@ -34,21 +34,6 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/tools/report.py
      ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION}/report.py SYMBOLIC)
 install(DIRECTORY assets/ DESTINATION ${TELEOPSIM_DATA_DESTINATION}/assets)
 install(PROGRAMS tools/report.py DESTINATION ${TELEOPSIM_DATA_DESTINATION})
-
-# The version and git revision, baked in at build time (app/version.h); rewritten only when the
-# revision changes.
-find_package(Git QUIET)
-set(TELEOPSIM_VERSION_SOURCE ${CMAKE_BINARY_DIR}/generated/version.cpp)
-add_custom_target(teleopsim_version_source ALL
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
-          -DOUTPUT=${TELEOPSIM_VERSION_SOURCE} -DPROJECT_VERSION=${PROJECT_VERSION}
-          -DGIT=${GIT_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/WriteVersion.cmake
-  BYPRODUCTS ${TELEOPSIM_VERSION_SOURCE}
-  COMMENT "teleopsim: version ${PROJECT_VERSION}, git revision"
-  VERBATIM)
-add_library(teleopsim_version STATIC ${TELEOPSIM_VERSION_SOURCE})
-add_dependencies(teleopsim_version teleopsim_version_source)
-target_link_libraries(teleopsim_version PUBLIC teleopsim_options)
 
 add_subdirectory(physics)
 add_subdirectory(control)

@@ -31,3 +31,5 @@ add_test(NAME tools.install
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/install_test.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_BINARY_DIR})
 set_tests_properties(tools.install PROPERTIES SKIP_RETURN_CODE 77 LABELS install)
+add_test(NAME tools.check_layers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_layers_test.sh ${CMAKE_SOURCE_DIR})

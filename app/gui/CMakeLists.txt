@@ -7,7 +7,7 @@ add_library(teleopsim_gui STATIC
   live_session.cpp
   plot_history.cpp
   replay_session.cpp)
-target_link_libraries(teleopsim_gui PUBLIC teleopsim_app)
+target_link_libraries(teleopsim_gui PUBLIC teleopsim_io)
 
 if(TELEOPSIM_BUILD_GUI)
   add_executable(teleopsim-gui gui_main.cpp glfw_context.cpp)

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "app/config_keys.h"
-#include "app/data_dir.h"
-#include "app/vehicle_keys.h"
+#include "app/config/config_keys.h"
+#include "app/config/data_dir.h"
+#include "app/config/vehicle_keys.h"
 
 namespace teleopsim::app::gui {
 

@@ -10,8 +10,8 @@
 #include "app/gui/human_stick.h"
 #include "app/gui/live_session.h"
 #include "app/gui/replay_session.h"
-#include "app/run_comparison.h"
-#include "app/scene_builder.h"
+#include "app/io/run_comparison.h"
+#include "app/io/scene_builder.h"
 #include "render/camera.h"
 #include "render/scene.h"
 

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cstdio>
 
-#include "app/atomic_file.h"
-#include "app/run_output.h"
+#include "app/io/atomic_file.h"
+#include "app/io/run_output.h"
 
 namespace teleopsim::app::gui {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "app/closed_loop.h"
+#include "app/sim/closed_loop.h"
 
 namespace teleopsim::app::gui {
 

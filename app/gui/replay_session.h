@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "app/gui/plot_history.h"
-#include "app/scene_builder.h"
-#include "app/timeseries_reader.h"
+#include "app/io/scene_builder.h"
+#include "app/io/timeseries_reader.h"
 
 namespace teleopsim::app::gui {
 

@@ -14,10 +14,10 @@
 #include <string_view>
 #include <vector>
 
-#include "app/closed_loop.h"
-#include "app/config_keys.h"
-#include "app/run_keys.h"
-#include "app/vehicle_keys.h"
+#include "app/sim/closed_loop.h"
+#include "app/config/config_keys.h"
+#include "app/config/run_keys.h"
+#include "app/config/vehicle_keys.h"
 #include "control/nmpc.h"
 
 namespace {

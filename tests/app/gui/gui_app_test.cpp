@@ -8,10 +8,10 @@
 
 #include <cmath>
 
-#include "app/config_keys.h"
-#include "app/csv_cursor.h"
-#include "app/run_setup.h"
-#include "app/vehicle_keys.h"
+#include "app/config/config_keys.h"
+#include "app/io/csv_cursor.h"
+#include "app/config/run_setup.h"
+#include "app/config/vehicle_keys.h"
 #include "tests/temp_dir_test.h"
 
 namespace teleopsim::app::gui {

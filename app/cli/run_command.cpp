@@ -1,0 +1,135 @@
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "app/cli/commands.h"
+#include "app/config/config_keys.h"
+#include "app/config/config_options.h"
+#include "app/config/run_setup.h"
+#include "app/io/atomic_file.h"
+#include "app/io/human_input.h"
+#include "app/io/run_output.h"
+#include "app/sim/closed_loop.h"
+#include "app/video/video_output.h"
+
+namespace teleopsim::app {
+
+namespace {
+
+// --realtime without a value: a solve may take the NMPC's whole 50 Hz period.
+constexpr const char* kDefaultRealtimeDeadlineMs = "20";
+
+struct RunOptions {
+  ConfigOptions config;
+  std::string mode;
+  double speed_kmh = std::nan("");  // unset
+  long long seed = -1;
+  std::string track_file;
+  std::string vehicle_file;
+  std::filesystem::path out;
+  bool profile = false;
+  std::filesystem::path human_input;
+  std::optional<std::string> realtime_ms;  // empty: kDefaultRealtimeDeadlineMs
+  VideoOptions video;
+};
+
+int Run(const RunOptions& o) {
+  std::vector<std::string> flags;
+  if (!o.mode.empty())
+    flags.push_back("run.mode=" + o.mode);
+  if (!std::isnan(o.speed_kmh))
+    flags.push_back("run.speed_kmh=" + std::to_string(o.speed_kmh));
+  if (o.seed >= 0)
+    flags.push_back("run.seed=" + std::to_string(o.seed));
+  if (!o.track_file.empty())
+    flags.push_back("track.file=" + o.track_file);
+  if (!o.vehicle_file.empty())
+    flags.push_back("vehicle.file=" + o.vehicle_file);
+  if (o.realtime_ms)
+    flags.push_back(std::string("nmpc.realtime_deadline_ms=") +
+                    (o.realtime_ms->empty() ? kDefaultRealtimeDeadlineMs : *o.realtime_ms));
+  // everything is checked before any work starts
+  const Config config = o.config.Resolve(BuildSchema(), flags);
+  const RunSetup setup = PrepareRun(config);
+  const RunSettings& settings = setup.settings;
+  const physics::VehicleParams& vehicle = setup.vehicle;
+  const physics::Track& track = setup.track;
+  HumanSteer human;
+  if (settings.mode.human && o.human_input.empty()) {
+    throw std::runtime_error("mode '" + std::string(settings.mode.name) +
+                             "' is driven by a person: use teleopsim-gui, or --human-input FILE "
+                             "to replay the human_input.csv of such a run");
+  }
+  if (!o.human_input.empty()) {
+    if (!settings.mode.human) {
+      throw std::runtime_error(
+          "--human-input: mode '" + std::string(settings.mode.name) +
+          "' has no person in the loop (human-srpt, human-direct, human-smith)");
+    }
+    human = RecordedHumanInput::Read(o.human_input).AsSteer();
+  }
+  if (o.video.any())
+    ValidateVideoOptions(o.video, o.out, settings.max_time_s);
+  RequireWritableDirectory(o.out);
+
+  std::optional<FrameWriter> frames;
+  if (o.video.any())
+    frames.emplace(o.video, o.out, track, vehicle, settings.mode.name);
+  const FrameHook hook = frames ? frames->Hook() : FrameHook{};
+  RunResult result;
+  try {
+    result = RunClosedLoop(track, vehicle, settings, o.profile, hook, human);
+  } catch (const Interrupted& stop) {
+    return frames->Abandon(stop);  // no run directory: only a finished run writes one
+  }
+  const RunOutput output = DescribeRun(result, settings, track, vehicle.name);
+  WriteRunDirectory(o.out, output, result, config);
+  if (frames)
+    frames->Finish();  // after the results, which an encoder failure must not cost
+  std::printf("%s at %g km/h, seed %llu: lap RMS cte %.3f m, max %.3f m, %d reset(s), %s\n",
+              settings.mode.name, settings.speed_kmh,
+              static_cast<unsigned long long>(settings.seed), result.lap.rms_cte_m,
+              result.lap.max_cte_m, result.resets, result.finished ? "finished" : "timed out");
+  std::printf("%.1f s simulated in %.2f s wall (%.0fx real time)\n", result.timing.sim_s,
+              result.timing.wall_s, result.timing.sim_s / std::max(result.timing.wall_s, 1e-9));
+  if (o.profile) {
+    for (int p = 0; p < RunTiming::kPhases; ++p) {
+      std::printf("  %-20s %8.3f s\n", RunTiming::kPhaseNames[p], result.timing.phase_s[p]);
+    }
+  }
+  std::printf("wrote %s\n", o.out.string().c_str());
+  if (frames) {
+    for (const std::string& line : frames->Report()) {
+      std::printf("%s\n", line.c_str());
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+CommandRunner AddRunCommand(CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "one closed-loop run of a mode over the track");
+  cmd->add_option("--mode", options->mode, "teleoperation mode: " + AvailableModeNames());
+  cmd->add_option("--speed", options->speed_kmh, "V_ref, km/h (0, 60]");
+  cmd->add_option("--seed", options->seed, "seed of the network delays");
+  options->config.AddTo(*cmd);
+  cmd->add_option("--track", options->track_file, "track file (same as --set track.file=FILE)");
+  cmd->add_option("--vehicle", options->vehicle_file, "vehicle file (--set vehicle.file=FILE)");
+  cmd->add_option("--out", options->out, "run directory")->required();
+  cmd->add_option("--human-input", options->human_input,
+                  "human modes: replay a recorded human_input.csv")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--profile", options->profile, "time every phase of the loop (timing.json)");
+  cmd->add_option_function<std::string>(
+         "--realtime", [options](const std::string& ms) { options->realtime_ms = ms; },
+         "SRPT: stop each NMPC solve at this wall-clock deadline too (default 20 ms, the NMPC "
+         "period; same as --set nmpc.realtime_deadline_ms=MS); results then depend on the machine")
+      ->expected(0, 1)
+      ->type_name("[MS]");
+  AddVideoOptions(*cmd, &options->video);
+  return [cmd, options] { return *cmd ? Run(*options) : -1; };
+}
+
+}  // namespace teleopsim::app

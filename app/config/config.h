@@ -1,0 +1,71 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "app/config/config_schema.h"
+
+namespace teleopsim::app {
+
+// A user error in a scenario file or a --set argument; the message is meant for the user.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One configuration file. Its keys are relative to the table `prefix` ("" = absolute names), so a
+// vehicle file read with prefix "vehicle" writes `mass_kg` for "vehicle.mass_kg". A prefixed file
+// may not set "<prefix>.file", the key that names such files.
+struct ConfigLayer {
+  std::filesystem::path file;
+  std::string prefix;
+};
+
+// The effective value of every schema key. Holds its own copy of the schema, so it stays valid
+// after the schema it was resolved from is gone.
+class Config {
+ public:
+  // Layers in order: schema defaults, then `file` (if given), then each "key=value" in `sets`.
+  // Throws ConfigError with a message naming the source ("FILE: line N:" or
+  // "--set key=value:"), the key and the allowed range or choices.
+  static Config Resolve(const ConfigSchema& schema,
+                        const std::optional<std::filesystem::path>& file,
+                        const std::vector<std::string>& sets);
+  // Layers in order: schema defaults, each of `layers` (a later file overrides an earlier one),
+  // then `sets`. Messages name the full key ("vehicle.mass_kg") also for a prefixed file. Throws
+  // std::logic_error on a prefix that is not a table of schema keys.
+  static Config Resolve(const ConfigSchema& schema, const std::vector<ConfigLayer>& layers,
+                        const std::vector<std::string>& sets);
+
+  // Getters throw std::logic_error on a key not in the schema or of another type: that is a
+  // programming error, not a user one.
+  bool GetBool(std::string_view key) const;
+  std::int64_t GetInt(std::string_view key) const;
+  double GetFloat(std::string_view key) const;
+  const std::string& GetString(std::string_view key) const;  // kString and kEnum
+  // Absolute and lexically normal; empty only when the key is unset (empty default, no override).
+  std::filesystem::path GetPath(std::string_view key) const;
+  const std::vector<double>& GetFloatList(std::string_view key) const;
+
+  // Every schema key, grouped in TOML tables by dotted prefix in schema order, each line with a
+  // trailing "# [unit] help" comment. Resolve() on this text yields an identical Config.
+  std::string ToToml() const;
+
+  bool operator==(const Config& other) const;  // same keys and values
+
+ private:
+  explicit Config(const ConfigSchema& schema);
+  const ConfigValue& Get(std::string_view key, ConfigType type, ConfigType alt_type) const;
+  void Set(const ConfigKey& key, ConfigValue value);
+
+  std::shared_ptr<const ConfigSchema> schema_;
+  std::vector<ConfigValue> values_;  // parallel to schema_->keys()
+};
+
+}  // namespace teleopsim::app

@@ -1,0 +1,590 @@
+#include "app/sim/closed_loop.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+
+#include "control/delay_channel.h"
+#include "control/drivers.h"
+#include "control/gains_table.h"
+#include "control/human_operator.h"
+#include "control/kinematic_model.h"
+#include "control/reference_pose_decider.h"
+#include "control/srpt_controller.h"
+#include "physics/environment.h"
+#include "physics/vehicle.h"
+
+namespace teleopsim::app {
+
+const char* const kTimeseriesHeader =
+    "t,s,region,x,y,z,roll,pitch,yaw,v,steer_wheel_deg,road_wheel_deg,cte,heading_err,tau1,"
+    "tau2_transit,tau2_age,x_del,y_del,yaw_del,x_pred,y_pred,yaw_pred,x_ref,y_ref,yaw_ref,"
+    "wind_mps\n";
+
+namespace {
+
+using control::Command;
+using control::Pose2;
+using control::StateFrame;
+using physics::VehicleState;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kKmh = 1.0 / 3.6;
+constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
+constexpr double kStallGainM = 0.5;  // m of track a car must gain within reset.stall_time_s
+// a message due at this step's time counts as arrived despite the rounding of t_send + delay
+constexpr double kArrivalSlack = 1e-9;  // s
+
+// independent, reproducible streams per purpose from the run's seed (splitmix64)
+std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+control::DelayModelConfig NoDelay() {
+  control::DelayModelConfig c;
+  c.kind = control::DelayKind::kConstant;
+  c.constant_s = 0.0;
+  return c;
+}
+
+// running sums of one region's metrics
+struct Accumulator {
+  double cte2_dt = 0.0, speed_dt = 0.0, time = 0.0, max_cte = 0.0, max_heading = 0.0;
+  void Add(double cte, double heading_err, double speed, double dt) {
+    cte2_dt += cte * cte * dt;
+    speed_dt += speed * dt;
+    time += dt;
+    max_cte = std::max(max_cte, std::abs(cte));
+    max_heading = std::max(max_heading, std::abs(heading_err));
+  }
+  RegionMetrics Finish(const std::string& name, bool reset) const {
+    RegionMetrics m;
+    m.region = name;
+    m.rms_cte_m = time > 0.0 ? std::sqrt(cte2_dt / time) : 0.0;
+    m.max_cte_m = max_cte;
+    m.max_heading_err_rad = max_heading;
+    m.time_s = time;
+    m.mean_speed_mps = time > 0.0 ? speed_dt / time : 0.0;
+    m.reset = reset;
+    return m;
+  }
+};
+
+class ClosedLoop {
+ public:
+  ClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
+             const RunSettings& settings, bool profile, FrameHook frames, HumanSteer human)
+      : track_(track),
+        frames_(std::move(frames)),
+        human_steer_(std::move(human)),
+        params_(vehicle),
+        settings_(settings),
+        profile_(profile),
+        environment_(track),
+        vehicle_(vehicle, environment_, settings.dt),
+        downlink_(control::DelayModel(settings.mode.delayed ? settings.downlink : NoDelay(),
+                                      StreamSeed(settings.seed, 0))),
+        uplink_(control::DelayModel(settings.mode.delayed ? settings.uplink : NoDelay(),
+                                    StreamSeed(settings.seed, 1))),
+        smith_(SmithParams(settings, vehicle)),
+        speed_controller_(settings.speed),
+        lookahead_(settings.lookahead_k2_s, MaxRoadWheel(vehicle)),
+        stanley_(vehicle.cg_to_front_m, MaxRoadWheel(vehicle)),
+        decider_(settings.decider_horizon_s, vehicle.cg_to_front_m),
+        human_({.max_road_wheel_rad = MaxRoadWheel(vehicle), .wheelbase_m = vehicle.wheelbase()}),
+        v_ref_(settings.speed_kmh * kKmh),
+        gain_(Gain(settings)),
+        accumulators_(track.regions().size()),
+        region_reset_(track.regions().size(), false) {
+    if (settings.mode.human && !human_steer_) {
+      throw std::invalid_argument(std::string("mode ") + settings.mode.name +
+                                  " needs a person (teleopsim-gui) or a recorded human input");
+    }
+    if (srpt()) {
+      srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
+      srpt_->RecordInputs(settings.nmpc_input_log);
+    }
+    end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
+    PlaceCar(0.0);
+    steps_ = std::lround(settings_.max_time_s / settings_.dt);
+    steps_per_second_ = std::lround(1.0 / settings_.dt);
+    operator_rate_ = std::lround(settings_.operator_rate_hz);
+    record_every_ = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * settings_.dt)));
+    csv_ = kTimeseriesHeader;
+    nmpc_csv_ = kNmpcHeader;
+    human_csv_ = kHumanInputHeader;
+    wall_start_ = Clock::now();
+  }
+
+  bool Step();
+  bool done() const { return done_; }
+  double time() const { return vehicle_.state().t; }
+  FrameSample Sample() const { return MakeSample(vehicle_.state().t, Project()); }
+  const std::vector<double>& solve_ms() const { return solve_ms_; }
+  RunResult Finish();
+
+ private:
+  static double MaxRoadWheel(const physics::VehicleParams& p) {
+    return p.steering.max_road_wheel_deg / kDeg;
+  }
+  static control::SmithPredictorParams SmithParams(const RunSettings& s,
+                                                   const physics::VehicleParams& p) {
+    control::SmithPredictorParams sp = s.smith;
+    // the nominal model: the car's nominal geometry and actuator, nothing of mu or wind
+    sp.model.wheelbase_m = p.wheelbase();
+    sp.model.cg_to_rear_m = p.cg_to_rear_m;
+    sp.model.steer_ratio = p.steering.ratio;
+    sp.model.steer_rate_limit_dps = p.steering.rate_limit_dps;
+    sp.model.max_road_wheel_rad = MaxRoadWheel(p);
+    sp.tau1_s = s.mode.delayed ? s.uplink.constant_s * s.uplink.scale : 0.0;
+    return sp;
+  }
+  static control::SrptControllerParams SrptParams(const RunSettings& s,
+                                                  const physics::VehicleParams& p) {
+    control::SrptControllerParams sp = s.srpt;
+    // the NMPC knows the car's nominal geometry and its actuator limit
+    sp.nmpc.wheelbase_m = sp.estimator.wheelbase_m = p.wheelbase();
+    sp.nmpc.cg_to_rear_m = sp.estimator.cg_to_rear_m = p.cg_to_rear_m;
+    sp.nmpc.max_road_wheel_rad = MaxRoadWheel(p);
+    sp.steer_ratio = p.steering.ratio;
+    sp.nmpc.max_steer_rate_radps = p.steering.rate_limit_dps / kDeg / p.steering.ratio;
+    return sp;
+  }
+  static double Gain(const RunSettings& s) {
+    if (s.mode.driver == DriverKind::kReferencePose)
+      return 0.0;
+    if (s.gain_override > 0.0)
+      return s.gain_override;
+    const bool lookahead = s.mode.driver == DriverKind::kLookahead;
+    return control::GainsTable::Load(lookahead ? s.lookahead_gains : s.stanley_gains)
+        .At(s.speed_kmh);
+  }
+
+  // puts the car on the centreline at s, aligned, at V_ref, and flushes every buffer
+  void PlaceCar(double s);
+  StateFrame Frame() const;
+  bool srpt() const { return settings_.mode.driver == DriverKind::kReferencePose; }
+  // the operator's three phases at one 30 Hz tick
+  const StateFrame& ReceiveFrame(double t);
+  Command Operate(const StateFrame& frame, double t);
+  void SendCommand(const Command& command, double t);
+  // the vehicle controller: steering-wheel angle and acceleration request for this step
+  physics::VehicleCommand ControlVehicle(const Command& command, double t);
+  void RecordSolve(double t, const control::NmpcOutput& solve,
+                   const control::NmpcMeasurement& measured);
+  void Record(double t, const physics::TrackProjection& proj);
+  physics::TrackProjection Project() const;
+  FrameSample MakeSample(double t, const physics::TrackProjection& proj) const;
+  void EmitFrames(const physics::TrackProjection& proj);
+  // with --profile, adds the time since the previous lap to `phase`
+  void Lap(int phase);
+  // returns false when the run is over
+  bool CheckRegions(const physics::TrackProjection& proj, double t);
+
+  using Clock = std::chrono::steady_clock;
+
+  const physics::Track& track_;
+  const FrameHook frames_;
+  const HumanSteer human_steer_;
+  long next_frame_ = 0;
+  std::size_t next_extra_ = 0;
+  std::vector<control::Pose2> nmpc_path_;   // the latest solve's, for frames
+  std::optional<double> lateral_capacity_;  // the latest solve's grip estimate, for frames
+  bool failures_forced_ = false;
+  const physics::VehicleParams params_;
+  const RunSettings settings_;
+  const bool profile_;
+  physics::Environment environment_;
+  physics::Vehicle vehicle_;
+  control::DelayChannel<StateFrame> downlink_;
+  control::DelayChannel<Command> uplink_;
+  control::SmithPredictor smith_;
+  control::SpeedController speed_controller_;
+  control::LookaheadDriver lookahead_;
+  control::StanleyDriver stanley_;
+  control::ReferencePoseDecider decider_;
+  control::HumanOperator human_;
+  std::optional<control::SrptController> srpt_;
+  const double v_ref_;
+  const double gain_;
+  double end_s_ = 0.0;
+  long steps_ = 0;  // the max_time_s budget
+  // the integer schedule: plant steps per second, operator ticks per second, steps per row
+  long steps_per_second_ = 0, operator_rate_ = 0, record_every_ = 0;
+  long n_ = 0;  // plant steps taken
+  long operator_tick_ = 0;
+  bool done_ = false;
+  bool finished_ = false;
+  Clock::time_point wall_start_, phase_start_;
+
+  double s_hint_ = 0.0;
+  // the stall rule: the furthest arc length reached and when it was last passed by kStallGainM
+  double progress_s_ = 0.0;
+  double progress_t_ = 0.0;
+  int furthest_region_ = 0;
+  std::vector<Accumulator> accumulators_;
+  std::vector<bool> region_reset_;
+  Accumulator lap_;
+  int resets_ = 0;
+
+  // what the operator last used, for the log
+  double tau2_transit_ = 0.0, tau2_age_ = 0.0;
+  Pose2 shown_;
+  Pose2 predicted_;
+  Pose2 reference_;  // the reference pose the vehicle tracks
+  std::string csv_;
+  std::string nmpc_csv_;
+  std::string human_csv_;
+  std::vector<double> solve_ms_;
+  RunTiming timing_;
+};
+
+void ClosedLoop::PlaceCar(double s) {
+  const physics::CenterlinePoint c = track_.At(s);
+  vehicle_.Reset({.p_W = c.p_W, .yaw = c.heading, .speed = v_ref_});
+  s_hint_ = s;
+  progress_s_ = s;
+  progress_t_ = vehicle_.state().t;
+  // flush in-flight messages, then prime both links as at a run start
+  downlink_.Flush();
+  uplink_.Flush();
+  const StateFrame frame = Frame();
+  downlink_.Prime(frame);
+  uplink_.Prime(Command{frame.stamp, 0.0, v_ref_, frame.X_WV});
+  smith_.Reset(frame.stamp, {frame.X_WV, frame.speed, 0.0}, 0.0, v_ref_);
+  speed_controller_.Reset();
+  lookahead_.Reset(s);
+  stanley_.Reset(s);
+  decider_.Reset(s);
+  if (srpt_)
+    srpt_->Reset();
+  shown_ = predicted_ = reference_ = frame.X_WV;
+}
+
+StateFrame ClosedLoop::Frame() const {
+  const VehicleState& v = vehicle_.state();
+  return {v.t, {v.p_WB.x(), v.p_WB.y(), v.yaw}, v.v_B.x(), v.road_wheel};
+}
+
+const StateFrame& ClosedLoop::ReceiveFrame(double t) {
+  // never null: primed at every placement
+  const StateFrame* frame = downlink_.Receive(t + kArrivalSlack);
+  tau2_transit_ = downlink_.current_transit();
+  tau2_age_ = t - frame->stamp;  // the paper's tau2: the age of the frame in use
+  return *frame;
+}
+
+Command ClosedLoop::Operate(const StateFrame& frame, double t) {
+  shown_ = frame.X_WV;
+  Command command{t, 0.0, v_ref_, {}};
+  const double steer = settings_.mode.human ? human_steer_(t) : 0.0;
+  if (settings_.mode.human) {
+    char row[64];
+    std::snprintf(row, sizeof row, "%.3f,%.17g\n", t, steer);
+    human_csv_ += row;
+  }
+  if (srpt()) {
+    // the round trip the operator knows: the constant uplink plus the frame's age
+    const double tau = (settings_.mode.delayed ? smith_.params().tau1_s : 0.0) + tau2_age_;
+    command.X_WR =
+        settings_.mode.human
+            ? human_.ReferencePose(frame.X_WV, decider_.LookaheadDistance(frame.speed, tau), steer)
+            : decider_.Decide(track_, frame.X_WV, frame.speed, tau);
+    return command;
+  }
+  Pose2 pose = frame.X_WV;
+  if (settings_.mode.smith) {
+    predicted_ = smith_.Predict(frame, t);
+    pose = predicted_;
+  }
+  if (settings_.mode.driver == DriverKind::kHumanSteering) {
+    command.road_wheel = human_.RoadWheel(steer);
+    return command;
+  }
+  command.road_wheel = settings_.mode.driver == DriverKind::kLookahead
+                           ? lookahead_.Steer(track_, pose, frame.speed, gain_)
+                           : stanley_.Steer(track_, pose, frame.speed, gain_);
+  return command;
+}
+
+void ClosedLoop::SendCommand(const Command& command, double t) {
+  uplink_.Send(command, t);
+  if (settings_.mode.smith)
+    smith_.CommandSent(t, command.road_wheel, command.v_ref);
+}
+
+physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, double t) {
+  const VehicleState& state = vehicle_.state();
+  if (srpt_) {
+    reference_ = command.X_WR;
+    if (settings_.forced_failures > 0 && !failures_forced_ && t >= settings_.forced_failures_at_s) {
+      srpt_->ForceFailures(settings_.forced_failures);
+      failures_forced_ = true;
+    }
+    const control::SrptController::Output out = srpt_->Step(state, command);
+    if (out.solve != nullptr)
+      RecordSolve(t, *out.solve, srpt_->measurement());
+    return {out.road_wheel_cmd * params_.steering.ratio, out.accel_cmd};
+  }
+  return {command.road_wheel * params_.steering.ratio,
+          speed_controller_.Step(command.v_ref, state.v_B.x(), settings_.dt)};
+}
+
+void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve,
+                             const control::NmpcMeasurement& measured) {
+  static constexpr const char* kStatus[] = {"converged", "capped", "failed"};
+  static constexpr const char* kFallback[] = {"none", "shifted_plan", "safe_tracker", "cold_start"};
+  solve_ms_.push_back(solve.solve_ms);
+  nmpc_path_ = solve.path;
+  lateral_capacity_ = measured.lateral_capacity;
+  char head[224];
+  std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,%.5f,%.5f,%.4f,", t,
+                kStatus[static_cast<int>(solve.status)], solve.iterations,
+                kFallback[static_cast<int>(solve.fallback)], solve.solve_ms, solve.road_wheel_cmd,
+                solve.accel_cmd, measured.yaw_rate_offset, measured.lateral_velocity,
+                measured.lateral_capacity);
+  nmpc_csv_ += head;
+  // the predicted path as x:y pairs, one field
+  char pair[48];
+  for (std::size_t i = 0; i < solve.path.size(); ++i) {
+    std::snprintf(pair, sizeof pair, "%s%.3f:%.3f", i ? ";" : "", solve.path[i].x, solve.path[i].y);
+    nmpc_csv_ += pair;
+  }
+  nmpc_csv_ += '\n';
+}
+
+void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
+  const VehicleState& v = vehicle_.state();
+  const physics::CenterlinePoint c = track_.At(proj.s);
+  // the wind across the road, positive toward the road's left
+  const double wind = v.wind_W.dot(Eigen::Vector2d(-c.tangent_W.y(), c.tangent_W.x()));
+  char row[768];
+  int n = std::snprintf(row, sizeof row,
+                        "%.3f,%.4f,%s,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.5f,%.4f,%.5f,%.5f,%.6f,%.4f,"
+                        "%.4f,%.4f,",
+                        t, proj.s, track_.regions()[track_.RegionAt(proj.s)].name.c_str(),
+                        v.p_WB.x(), v.p_WB.y(), v.p_WB.z(), v.roll, v.pitch, v.yaw, v.v_B.x(),
+                        v.steer_wheel * kDeg, v.road_wheel * kDeg, proj.lateral_m,
+                        proj.heading_error, uplink_.current_transit(), tau2_transit_, tau2_age_);
+  auto pose = [&](bool has, const Pose2& p) {
+    n += has ? std::snprintf(row + n, sizeof row - n, "%.5f,%.5f,%.6f,", p.x, p.y, p.yaw)
+             : std::snprintf(row + n, sizeof row - n, ",,,");
+  };
+  pose(settings_.mode.delayed, shown_);
+  pose(settings_.mode.smith, predicted_);
+  pose(srpt(), reference_);
+  std::snprintf(row + n, sizeof row - n, "%.3f\n", wind);
+  csv_ += row;
+}
+
+physics::TrackProjection ClosedLoop::Project() const {
+  const VehicleState& v = vehicle_.state();
+  return track_.ProjectNear(v.p_WB.head<2>(), v.yaw, s_hint_);
+}
+
+FrameSample ClosedLoop::MakeSample(double t, const physics::TrackProjection& proj) const {
+  const VehicleState& v = vehicle_.state();
+  const physics::CenterlinePoint c = track_.At(proj.s);
+  FrameSample f;
+  f.t = t;
+  f.X_WV = {v.p_WB.x(), v.p_WB.y(), v.yaw};
+  f.speed = v.v_B.x();
+  f.v_ref = v_ref_;
+  f.steer_wheel = v.steer_wheel;
+  f.road_wheel = v.road_wheel;
+  f.cte = proj.lateral_m;
+  f.region = track_.regions()[track_.RegionAt(proj.s)].name;
+  f.tau1 = uplink_.current_transit();
+  f.tau2 = tau2_age_;
+  f.wind_across = v.wind_W.dot(Eigen::Vector2d(-c.tangent_W.y(), c.tangent_W.x()));
+  if (settings_.mode.delayed)
+    f.delayed = shown_;
+  if (settings_.mode.smith)
+    f.predicted = predicted_;
+  if (srpt()) {
+    f.reference = reference_;
+    f.nmpc_path = nmpc_path_;
+    f.lateral_capacity = lateral_capacity_;
+  }
+  return f;
+}
+
+void ClosedLoop::EmitFrames(const physics::TrackProjection& proj) {
+  // frames at exact simulated times k / rate and the extra times (the first step past each)
+  const double t = vehicle_.state().t;
+  const bool frame_due =
+      frames_.rate_hz > 0.0 && FrameDue(static_cast<double>(next_frame_) / frames_.rate_hz, t);
+  const bool extra_due =
+      next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t);
+  if (!frame_due && !extra_due)
+    return;
+  frames_.on_frame(MakeSample(t, proj));
+  next_frame_ += frame_due ? 1 : 0;
+  while (next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t))
+    ++next_extra_;
+}
+
+void ClosedLoop::Lap(int phase) {
+  if (!profile_)
+    return;
+  const auto now = Clock::now();
+  timing_.phase_s[phase] += std::chrono::duration<double>(now - phase_start_).count();
+  phase_start_ = now;
+}
+
+bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, double t) {
+  const int region = track_.RegionAt(proj.s);
+  const int last = static_cast<int>(track_.regions().size()) - 1;
+  if (proj.s > progress_s_ + kStallGainM) {
+    progress_s_ = proj.s;
+    progress_t_ = t;
+  }
+  // a car that stopped making progress is as lost as one off the track: its region ends
+  const bool stalled = settings_.stall_time_s > 0.0 && t - progress_t_ > settings_.stall_time_s;
+  const bool lost = std::abs(proj.lateral_m) > settings_.lost_cte_m || stalled;
+  int next = -1;  // the region to restart the car at, if any
+  if (region > furthest_region_ || lost) {
+    // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
+    const Accumulator& a = accumulators_[furthest_region_];
+    const bool exceeded = a.max_cte > settings_.reset_cte_m ||
+                          a.max_heading * kDeg > settings_.reset_heading_deg || lost;
+    if (exceeded) {
+      region_reset_[furthest_region_] = true;
+      next = furthest_region_ + 1;
+    }
+    furthest_region_ = std::max(furthest_region_, region);
+  }
+  if (next > last)
+    return false;  // the last region ended in a reset: the run is over
+  if (next >= 0) {
+    ++resets_;
+    furthest_region_ = next;
+    PlaceCar(track_.regions()[next].s_start);
+  }
+  return proj.s < end_s_ - kEndMargin;
+}
+
+bool ClosedLoop::Step() {
+  if (done_)
+    return false;
+  const double dt = settings_.dt;
+  const long n = n_++;
+  const double t = static_cast<double>(n) * dt;
+  if (profile_)
+    phase_start_ = Clock::now();
+  // the 30 Hz blocks run at steps round(k / rate), an exact integer schedule
+  if (n == (operator_tick_ * steps_per_second_ * 2 + operator_rate_) / (2 * operator_rate_)) {
+    ++operator_tick_;
+    // sense: the vehicle's 30 Hz state sampler
+    downlink_.Send(Frame(), t);
+    Lap(0);
+    // downlink: the newest frame that has arrived
+    const StateFrame& frame = ReceiveFrame(t);
+    Lap(1);
+    // operator: the driver model (or the person) on the pose it is shown
+    const Command command = Operate(frame, t);
+    Lap(2);
+    // uplink: the command leaves; it acts tau1 later
+    SendCommand(command, t);
+    Lap(3);
+  }
+  // vehicle controller: the newest command that has arrived; the speed loop (modes 1-6) or
+  // the NMPC at 50 Hz (SRPT)
+  const physics::VehicleCommand vehicle_command =
+      ControlVehicle(*uplink_.Receive(t + kArrivalSlack), t);
+  Lap(4);
+  // plant: one 1 ms step of the car
+  vehicle_.Step(vehicle_command);
+  Lap(5);
+  // record: metrics every step, a timeseries row at 100 Hz, frames, the region and reset rules
+  const VehicleState& after = vehicle_.state();
+  const physics::TrackProjection proj = Project();
+  s_hint_ = proj.s;
+  if ((n + 1) % record_every_ == 0)
+    Record(after.t, proj);
+  EmitFrames(proj);
+  const int resets_before = resets_;
+  const bool more = CheckRegions(proj, after.t);
+  // a step that ended in a reset counts for no region: the car has been moved
+  if (resets_ == resets_before) {
+    const int region = track_.RegionAt(proj.s);
+    accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+    lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
+  }
+  Lap(6);
+  // every region driven (the last one possibly ending in a reset), or out of time
+  finished_ = !more;
+  done_ = !more || n_ >= steps_;
+  return !done_;
+}
+
+RunResult ClosedLoop::Finish() {
+  done_ = true;
+  RunResult result;
+  for (std::size_t r = 0; r < track_.regions().size(); ++r) {
+    result.regions.push_back(accumulators_[r].Finish(track_.regions()[r].name, region_reset_[r]));
+  }
+  result.lap = lap_.Finish("lap", resets_ > 0);
+  result.resets = resets_;
+  result.finished = finished_;
+  result.timeseries_csv = std::move(csv_);
+  if (settings_.mode.human)
+    result.human_input_csv = std::move(human_csv_);
+  if (srpt_) {
+    result.nmpc_csv = std::move(nmpc_csv_);
+    result.nmpc = srpt_->stats();
+  }
+  timing_.sim_s = vehicle_.state().t;
+  timing_.wall_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  timing_.solve_ms = std::move(solve_ms_);
+  result.timing = std::move(timing_);
+  return result;
+}
+
+}  // namespace
+
+struct ClosedLoopRun::Impl : ClosedLoop {
+  using ClosedLoop::ClosedLoop;
+};
+
+ClosedLoopRun::ClosedLoopRun(const physics::Track& track, const physics::VehicleParams& vehicle,
+                             const RunSettings& settings, bool profile, FrameHook frames,
+                             HumanSteer human)
+    : impl_(std::make_unique<Impl>(track, vehicle, settings, profile, std::move(frames),
+                                   std::move(human))) {}
+ClosedLoopRun::~ClosedLoopRun() = default;
+bool ClosedLoopRun::Step() {
+  return impl_->Step();
+}
+bool ClosedLoopRun::done() const {
+  return impl_->done();
+}
+double ClosedLoopRun::time() const {
+  return impl_->time();
+}
+FrameSample ClosedLoopRun::Sample() const {
+  return impl_->Sample();
+}
+const std::vector<double>& ClosedLoopRun::solve_ms() const {
+  return impl_->solve_ms();
+}
+RunResult ClosedLoopRun::Finish() {
+  return impl_->Finish();
+}
+
+RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
+                        const RunSettings& settings, bool profile, const FrameHook& frames,
+                        HumanSteer human) {
+  ClosedLoopRun run(track, vehicle, settings, profile, frames, std::move(human));
+  while (run.Step()) {
+  }
+  return run.Finish();
+}
+
+}  // namespace teleopsim::app

@@ -1,0 +1,267 @@
+// The closed loop of modes 1-6 on a short track: every mode finishes, runs are reproducible, the
+// seed changes the delays, and the reset rule fires exactly when it should.
+#include "app/sim/closed_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "app/config/config_keys.h"
+#include "app/config/run_keys.h"
+#include "app/io/timeseries_reader.h"
+#include "app/config/vehicle_keys.h"
+
+namespace teleopsim::app {
+namespace {
+
+const std::filesystem::path kData = TELEOPSIM_TEST_DATA_DIR;
+
+// the cells of every row after the header
+std::vector<std::vector<std::string>> Rows(const std::string& csv) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line)) {
+    std::vector<std::string>& cells = rows.emplace_back();
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');)
+      cells.push_back(cell);
+    if (!line.empty() && line.back() == ',')
+      cells.emplace_back();
+  }
+  return rows;
+}
+constexpr double kIce = 0.08;  // half the friction the curve of A needs at 20 km/h
+
+struct Fixture {
+  Config config = ResolveWithVehicle(BuildSchema(), std::nullopt, {});
+  physics::VehicleParams vehicle = VehicleParamsFrom(config);
+  physics::Track track = physics::Track::Load(kData / "short.toml");
+
+  RunSettings Settings(const std::string& mode, double speed_kmh, std::uint64_t seed) const {
+    RunSettings s = RunSettingsFrom(config);
+    s.mode = *FindMode(mode);
+    s.speed_kmh = speed_kmh;
+    s.seed = seed;
+    return s;
+  }
+};
+
+TEST(ClosedLoop, EveryAvailableModeFinishesTheTrack) {
+  const Fixture f;
+  for (const ModeInfo& m : Modes()) {
+    if (!m.available || m.human)
+      continue;
+    const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(m.name, 20.0, 1), false);
+    EXPECT_TRUE(r.finished) << m.name;
+    EXPECT_EQ(r.resets, 0) << m.name;
+    EXPECT_LT(r.lap.max_cte_m, 1.5) << m.name;
+    EXPECT_NEAR(r.lap.mean_speed_mps, 20.0 / 3.6, 0.5) << m.name;
+    ASSERT_EQ(r.regions.size(), 3u);
+    for (const RegionMetrics& region : r.regions)
+      EXPECT_GT(region.time_s, 1.0) << m.name;
+  }
+}
+
+TEST(ClosedLoop, SameSeedIsBitIdenticalOtherSeedChangesTheDelays) {
+  const Fixture f;
+  const RunResult a =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 7), false);
+  const RunResult b =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 7), false);
+  const RunResult c =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 8), false);
+  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
+  EXPECT_EQ(a.lap.rms_cte_m, b.lap.rms_cte_m);
+  EXPECT_NE(a.timeseries_csv, c.timeseries_csv);
+}
+
+TEST(ClosedLoop, NoDelayModesSeeNoDelay) {
+  const Fixture f;
+  const RunResult r =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("nodelay-stanley", 20, 1), false);
+  // the tau columns (15-17) are zero in every row
+  int checked = 0;
+  for (const auto& cells : Rows(r.timeseries_csv)) {
+    ASSERT_GE(cells.size(), 17u);
+    EXPECT_DOUBLE_EQ(std::stod(cells[14]), 0.0);
+    EXPECT_DOUBLE_EQ(std::stod(cells[15]), 0.0);
+    EXPECT_DOUBLE_EQ(std::stod(cells[16]), 0.0);
+    EXPECT_TRUE(cells[17].empty()) << "no delayed pose in a no-delay mode";
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ClosedLoop, DelayModesLogTransitAndAge) {
+  const Fixture f;
+  const RunResult r =
+      RunClosedLoop(f.track, f.vehicle, f.Settings("delay-lookahead", 20, 3), false);
+  double min_transit = 1.0, max_transit = 0.0, max_age = 0.0;
+  const auto rows = Rows(r.timeseries_csv);
+  for (std::size_t i = 50; i < rows.size(); ++i) {  // past the primed start
+    const auto& cells = rows[i];
+    EXPECT_NEAR(std::stod(cells[14]), 0.060, 1e-9) << "uplink tau1";
+    const double transit = std::stod(cells[15]), age = std::stod(cells[16]);
+    min_transit = std::min(min_transit, transit);
+    max_transit = std::max(max_transit, transit);
+    max_age = std::max(max_age, age);
+    EXPECT_GE(age, transit - 1e-9) << "a frame is at least as old as its transit";
+  }
+  EXPECT_GE(min_transit, 0.169 - 1e-6);
+  EXPECT_LE(max_transit, 0.300 + 1e-6);
+  EXPECT_LE(max_age, 0.300 + 1.0 / 30.0 + 1e-6);
+}
+
+TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
+  const Fixture f;
+  // ice on the curve of A: the car slides wide off the road; B and C have their normal grip
+  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
+  for (int seg : {1, 2, 3})
+    def.segments[seg].mu = kIce;
+  const physics::Track icy(def);
+  const RunSettings s = f.Settings("delay-lookahead", 20, 1);
+  const RunResult r = RunClosedLoop(icy, f.vehicle, s, false);
+  EXPECT_GT(r.regions[0].max_cte_m, s.reset_cte_m);
+  EXPECT_EQ(r.resets, 1);
+  EXPECT_TRUE(r.regions[0].reset);
+  EXPECT_FALSE(r.regions[1].reset);
+  EXPECT_FALSE(r.regions[2].reset);
+  EXPECT_TRUE(r.finished);
+  // after the reset B starts from its start on the centreline: a calm, normal region
+  EXPECT_LT(r.regions[1].max_cte_m, 1.0);
+  // and without the gust the same run has no reset at all
+  EXPECT_EQ(RunClosedLoop(f.track, f.vehicle, s, false).resets, 0);
+}
+
+TEST(ClosedLoop, SrptWritesItsSolvesAndIsReproducibleApartFromSolveTimes) {
+  const Fixture f;
+  const RunResult a = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
+  const RunResult b = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
+  EXPECT_TRUE(a.finished);
+  EXPECT_EQ(a.resets, 0);
+  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
+  // nmpc.csv: identical but for the wall-clock solve_ms column (5th)
+  auto without_solve_ms = [](const std::string& csv) {
+    std::string out;
+    for (const auto& cells : Rows(csv)) {
+      for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (i != 4)
+          out += cells[i] + ",";
+      }
+      out += "\n";
+    }
+    return out;
+  };
+  EXPECT_EQ(without_solve_ms(a.nmpc_csv), without_solve_ms(b.nmpc_csv));
+  // 50 Hz solves over the run, with the reference pose logged in the timeseries
+  EXPECT_NEAR(static_cast<double>(a.nmpc.solves), a.timing.sim_s * 50.0, 2.0);
+  EXPECT_EQ(a.nmpc.failed, 0);
+  const auto rows = Rows(a.timeseries_csv);
+  EXPECT_FALSE(rows.back()[23].empty()) << "x_ref";
+  EXPECT_FALSE(rows.back()[17].empty()) << "x_del in a delay mode";
+}
+
+TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
+  const Fixture f;
+  RunSettings s = f.Settings("delay-srpt", 20, 2);
+  s.forced_failures_at_s = 3.0;
+  s.forced_failures = 6;  // past max_consecutive_failures: shifted plans, the safe tracker, cold
+  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
+  EXPECT_TRUE(r.finished);
+  EXPECT_EQ(r.nmpc.failed, 6);
+  EXPECT_GT(r.nmpc.shifted_plan, 0);
+  EXPECT_GT(r.nmpc.safe_tracker, 0);
+  EXPECT_GT(r.nmpc.cold_starts, 0);
+  EXPECT_EQ(r.resets, 0);
+  EXPECT_NE(r.nmpc_csv.find("safe_tracker"), std::string::npos);
+}
+
+TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
+  const Fixture f;
+  // V_ref 0.5 km/h: 0.5 m of track takes 3.6 s, longer than the stall time
+  RunSettings s = f.Settings("delay-lookahead", 0.5, 1);
+  s.stall_time_s = 2.0;
+  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
+  // every region ends stalled; the car is placed at the next start, after the last none is left
+  EXPECT_EQ(r.resets, static_cast<int>(r.regions.size()) - 1);
+  for (const RegionMetrics& region : r.regions)
+    EXPECT_TRUE(region.reset) << region.region;
+  EXPECT_LT(r.lap.time_s, 2.5 * static_cast<double>(r.regions.size()));
+  // the same crawl without the rule only ends at max_time_s
+  s.stall_time_s = 0.0;
+  s.max_time_s = 30.0;
+  const RunResult crawl = RunClosedLoop(f.track, f.vehicle, s, false);
+  EXPECT_EQ(crawl.resets, 0);
+  EXPECT_FALSE(crawl.finished);
+}
+
+// Smallest and largest grip estimate of the nmpc.csv solves with t in [t0, t1].
+struct GripRange {
+  double min = 1e9;
+  double max = -1e9;
+};
+GripRange CapacityRange(const std::string& nmpc_csv, double t0, double t1) {
+  GripRange range;
+  for (const NmpcSolve& solve : ParseNmpc(nmpc_csv, "nmpc.csv")) {
+    if (solve.t < t0 || solve.t > t1)
+      continue;
+    range.min = std::min(range.min, solve.lateral_capacity.value());
+    range.max = std::max(range.max, solve.lateral_capacity.value());
+  }
+  return range;
+}
+
+TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
+  const Fixture f;
+  const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));
+  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
+    const RunResult r = RunClosedLoop(paper, f.vehicle, f.Settings(mode, 26, 1), false);
+    EXPECT_TRUE(r.finished) << mode;
+    EXPECT_EQ(r.nmpc.failed, 0) << mode;
+    // the steer-rate limited double lane change: the NMPC slows down and stays close
+    EXPECT_LT(r.regions[2].rms_cte_m, 0.5) << mode;
+    EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / 3.6) << mode;
+    // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
+    // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
+    const GripRange a = CapacityRange(r.nmpc_csv, 0.0, r.regions[0].time_s);
+    EXPECT_EQ(a.min, a.max) << mode;
+    const GripRange lap = CapacityRange(r.nmpc_csv, 0.0, 1e9);
+    EXPECT_EQ(a.max, lap.max) << mode;
+    EXPECT_LT(lap.min, 3.5) << mode;
+    EXPECT_GT(lap.min, 1.5) << mode;
+  }
+}
+
+TEST(ClosedLoop, FramesCarryTheGripEstimateInSrptOnly) {
+  const Fixture f;
+  for (const char* mode : {"delay-srpt", "smith-stanley"}) {
+    RunSettings s = f.Settings(mode, 20, 1);
+    s.max_time_s = 2.0;
+    int frames = 0, with_grip = 0;
+    FrameHook hook;
+    hook.rate_hz = 10.0;
+    hook.on_frame = [&](const FrameSample& sample) {
+      ++frames;
+      with_grip += sample.lateral_capacity.has_value() ? 1 : 0;
+    };
+    RunClosedLoop(f.track, f.vehicle, s, false, hook);
+    EXPECT_GT(frames, 10) << mode;
+    EXPECT_EQ(with_grip, std::string(mode) == "delay-srpt" ? frames : 0) << mode;
+  }
+}
+
+TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
+  const Fixture f;
+  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
+    const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(mode, 20, 1), false);
+    EXPECT_TRUE(r.finished) << mode;
+    EXPECT_LT(r.lap.rms_cte_m, 0.3) << mode;
+    EXPECT_GT(r.lap.mean_speed_mps, 0.8 * 20.0 / 3.6) << mode << ": the NMPC must not crawl";
+  }
+}
+
+}  // namespace
+}  // namespace teleopsim::app
