@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 
@@ -15,6 +14,7 @@
 #include "control/reference_pose_decider.h"
 #include "control/srpt_controller.h"
 #include "physics/environment.h"
+#include "physics/units.h"
 #include "physics/vehicle.h"
 
 namespace teleopsim::app {
@@ -30,9 +30,9 @@ using control::Command;
 using control::Pose2;
 using control::StateFrame;
 using physics::VehicleState;
+using units::kDegPerRad;
+using units::kMpsPerKmh;
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kKmh = 1.0 / 3.6;
 constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
 constexpr double kStallGainM = 0.5;  // m of track a car must gain within reset.stall_time_s
 // a message due at this step's time counts as arrived despite the rounding of t_send + delay
@@ -98,7 +98,7 @@ class ClosedLoop {
         stanley_(vehicle.cg_to_front_m, MaxRoadWheel(vehicle)),
         decider_(settings.decider_horizon_s, vehicle.cg_to_front_m),
         human_({.max_road_wheel_rad = MaxRoadWheel(vehicle), .wheelbase_m = vehicle.wheelbase()}),
-        v_ref_(settings.speed_kmh * kKmh),
+        v_ref_(settings.speed_kmh * kMpsPerKmh),
         gain_(Gain(settings)),
         accumulators_(track.regions().size()),
         region_reset_(track.regions().size(), false) {
@@ -131,7 +131,7 @@ class ClosedLoop {
 
  private:
   static double MaxRoadWheel(const physics::VehicleParams& p) {
-    return p.steering.max_road_wheel_deg / kDeg;
+    return p.steering.max_road_wheel_deg / kDegPerRad;
   }
   static control::SmithPredictorParams SmithParams(const RunSettings& s,
                                                    const physics::VehicleParams& p) {
@@ -153,7 +153,7 @@ class ClosedLoop {
     sp.nmpc.cg_to_rear_m = sp.estimator.cg_to_rear_m = p.cg_to_rear_m;
     sp.nmpc.max_road_wheel_rad = MaxRoadWheel(p);
     sp.steer_ratio = p.steering.ratio;
-    sp.nmpc.max_steer_rate_radps = p.steering.rate_limit_dps / kDeg / p.steering.ratio;
+    sp.nmpc.max_steer_rate_radps = p.steering.rate_limit_dps / kDegPerRad / p.steering.ratio;
     return sp;
   }
   static double Gain(const RunSettings& s) {
@@ -370,7 +370,7 @@ void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
                         "%.4f,%.4f,",
                         t, proj.s, track_.regions()[track_.RegionAt(proj.s)].name.c_str(),
                         v.p_WB.x(), v.p_WB.y(), v.p_WB.z(), v.roll, v.pitch, v.yaw, v.v_B.x(),
-                        v.steer_wheel * kDeg, v.road_wheel * kDeg, proj.lateral_m,
+                        v.steer_wheel * kDegPerRad, v.road_wheel * kDegPerRad, proj.lateral_m,
                         proj.heading_error, uplink_.current_transit(), tau2_transit_, tau2_age_);
   auto pose = [&](bool has, const Pose2& p) {
     n += has ? std::snprintf(row + n, sizeof row - n, "%.5f,%.5f,%.6f,", p.x, p.y, p.yaw)
@@ -453,7 +453,7 @@ bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, double t) {
     // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
     const Accumulator& a = accumulators_[furthest_region_];
     const bool exceeded = a.max_cte > settings_.reset_cte_m ||
-                          a.max_heading * kDeg > settings_.reset_heading_deg || lost;
+                          a.max_heading * kDegPerRad > settings_.reset_heading_deg || lost;
     if (exceeded) {
       region_reset_[furthest_region_] = true;
       next = furthest_region_ + 1;

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <numbers>
 #include <stdexcept>
 
+#include "control/disturbance_estimator.h"
 #include "control/speed_controller.h"
 #include "physics/environment.h"
+#include "physics/units.h"
 #include "physics/vehicle.h"
 
 namespace teleopsim::app {
@@ -17,10 +18,10 @@ using physics::Environment;
 using physics::Vehicle;
 using physics::VehicleCommand;
 using physics::VehicleState;
+using units::kDegPerRad;
+using units::kGravity;
+using units::kMpsPerKmh;
 
-constexpr double kG = 9.81;
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kKmh = 1.0 / 3.6;
 constexpr double kRecordPeriod = 0.01;  // s: the 100 Hz timeseries
 
 constexpr const char* kHeader =
@@ -67,9 +68,10 @@ class Run {
                   "%.3f,%.6f,%.6f,%.6f,%.7f,%.7f,%.7f,%.5f,%.5f,%.6f,%.5f,%.5f,%.4f,%.5f,%.2f,%.2f,"
                   "%.2f,%.2f,%.5f,%.4f,%.4f,%.4f,%.4f,%.3f,%.3f,%s\n",
                   s.t, s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.roll, s.pitch, s.yaw, s.v_B.x(),
-                  s.v_B.y(), s.omega_B.z(), s.accel_H.x(), s.accel_H.y(), s.steer_wheel * kDeg,
-                  s.road_wheel * kDeg, w[0].fz, w[1].fz, w[2].fz, w[3].fz, s.speed(), w[0].omega,
-                  w[1].omega, w[2].omega, w[3].omega, s.wind_W.x(), s.wind_W.y(), name_.c_str());
+                  s.v_B.y(), s.omega_B.z(), s.accel_H.x(), s.accel_H.y(),
+                  s.steer_wheel * kDegPerRad, s.road_wheel * kDegPerRad, w[0].fz, w[1].fz, w[2].fz,
+                  w[3].fz, s.speed(), w[0].omega, w[1].omega, w[2].omega, w[3].omega, s.wind_W.x(),
+                  s.wind_W.y(), name_.c_str());
     csv_->append(row);
   }
 
@@ -135,8 +137,8 @@ nlohmann::ordered_json Static(const physics::VehicleParams& p, const ManeuverSet
     ++n;
   }
   const std::array<double, physics::kWheels> expected = {
-      0.5 * p.front_axle_mass_kg * kG, 0.5 * p.front_axle_mass_kg * kG,
-      0.5 * p.rear_axle_mass_kg * kG, 0.5 * p.rear_axle_mass_kg * kG};
+      0.5 * p.front_axle_mass_kg * kGravity, 0.5 * p.front_axle_mass_kg * kGravity,
+      0.5 * p.rear_axle_mass_kg * kGravity, 0.5 * p.rear_axle_mass_kg * kGravity};
   nlohmann::ordered_json out;
   double sum = 0.0, worst = 0.0;
   const char* names[] = {"fl", "fr", "rl", "rr"};
@@ -148,7 +150,7 @@ nlohmann::ordered_json Static(const physics::VehicleParams& p, const ManeuverSet
     out["fz_" + std::string(names[w]) + "_expected_n"] = expected[w];
   }
   out["max_load_error_pct"] = 100.0 * worst;
-  out["sum_fz_over_mg"] = sum / (p.mass_kg * kG);
+  out["sum_fz_over_mg"] = sum / (p.mass_kg * kGravity);
   out["ride_height_m"] = run.samples().back().p_WB.z();
   out["final_speed_mps"] = run.samples().back().speed();
   out["state_hash"] = Hex(run.vehicle().StateHash());
@@ -164,19 +166,19 @@ nlohmann::ordered_json Launch(const physics::VehicleParams& p, const ManeuverSet
     run.vehicle().Reset({});
     run.Drive(
         15.0, [&](const VehicleState&) { return Hold(0.0, p.powertrain.max_accel_mps2); },
-        [](const VehicleState& s) { return s.v_B.x() > 30.0 * kKmh; });
+        [](const VehicleState& s) { return s.v_B.x() > 30.0 * kMpsPerKmh; });
     // mean acceleration from 5 to 25 km/h (below the power limit)
     double t1 = -1, t2 = -1;
     for (const VehicleState& s : run.samples()) {
-      if (t1 < 0 && s.v_B.x() >= 5.0 * kKmh)
+      if (t1 < 0 && s.v_B.x() >= 5.0 * kMpsPerKmh)
         t1 = s.t;
-      if (t2 < 0 && s.v_B.x() >= 25.0 * kKmh)
+      if (t2 < 0 && s.v_B.x() >= 25.0 * kMpsPerKmh)
         t2 = s.t;
     }
-    const double accel = t2 > t1 && t1 >= 0 ? 20.0 * kKmh / (t2 - t1) : 0.0;
+    const double accel = t2 > t1 && t1 >= 0 ? 20.0 * kMpsPerKmh / (t2 - t1) : 0.0;
     const double l = p.wheelbase();
     // FWD, traction limited: front load m g lR / L less the transfer mu m g h / L
-    const double expected = mu * kG * (p.cg_to_rear_m / l) / (1.0 + mu * p.cg_height_m / l);
+    const double expected = mu * kGravity * (p.cg_to_rear_m / l) / (1.0 + mu * p.cg_height_m / l);
     out.push_back({{"mu", mu},
                    {"accel_mps2", accel},
                    {"expected_mps2", expected},
@@ -188,7 +190,7 @@ nlohmann::ordered_json Launch(const physics::VehicleParams& p, const ManeuverSet
 
 nlohmann::ordered_json Brake(const physics::VehicleParams& p, const ManeuverSettings& m,
                              std::string* csv) {
-  constexpr double kStartSpeed = 100.0 * kKmh;
+  constexpr double kStartSpeed = 100.0 * kMpsPerKmh;
   constexpr double kStopped = 0.05;  // m/s
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (double mu : m.mu_list) {
@@ -203,7 +205,7 @@ nlohmann::ordered_json Brake(const physics::VehicleParams& p, const ManeuverSett
     // held on the brakes a while longer: a stopped car must stay still
     run.Drive(1.0, brake);
     const double creep = (run.vehicle().state().p_WB - start).head<2>().norm() - distance;
-    const double expected = kStartSpeed * kStartSpeed / (2.0 * mu * kG);
+    const double expected = kStartSpeed * kStartSpeed / (2.0 * mu * kGravity);
     out.push_back({{"mu", mu},
                    {"distance_m", distance},
                    {"expected_m", expected},
@@ -218,8 +220,8 @@ nlohmann::ordered_json Brake(const physics::VehicleParams& p, const ManeuverSett
 // ISO 4138 style, constant speed with a slow steer ramp until the lateral acceleration saturates.
 nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const ManeuverSettings& m,
                                     std::string* csv) {
-  constexpr double kRampRate = 4.0 / kDeg;  // steering wheel, rad/s: quasi-steady
-  const double v = m.circle_speed_kmh * kKmh;
+  constexpr double kRampRate = 4.0 / kDegPerRad;  // steering wheel, rad/s: quasi-steady
+  const double v = m.circle_speed_kmh * kMpsPerKmh;
   const Environment env(1.0);
   Run run(p, env, m.dt, "circle", csv);
   run.vehicle().Reset({.speed = v});
@@ -240,12 +242,12 @@ nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const Maneu
   std::vector<double> ay_g, delta_deg, roll_deg, ay_all;
   for (const VehicleState& s : run.samples()) {
     ay_all.push_back(s.accel_H.y());
-    const double g = s.accel_H.y() / kG;
+    const double g = s.accel_H.y() / kGravity;
     if (s.t > 1.5 && g > 0.1 && g < 0.4) {
       ay_g.push_back(g);
       // the driver's input through the overall ratio, as ISO 4138 (compliance is part of the car)
-      delta_deg.push_back(s.steer_wheel / p.steering.ratio * kDeg);
-      roll_deg.push_back(s.roll * kDeg);
+      delta_deg.push_back(s.steer_wheel / p.steering.ratio * kDegPerRad);
+      roll_deg.push_back(s.roll * kDegPerRad);
     }
   }
   // the peak of a 0.5 s moving mean, so one noisy sample does not set it
@@ -257,13 +259,13 @@ nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const Maneu
       sum += ay_all[k];
     peak = std::max(peak, sum / static_cast<double>(window));
   }
-  const double ackermann_deg_per_g = p.wheelbase() / (v * v) * kG * kDeg;
+  const double ackermann_deg_per_g = p.wheelbase() / (v * v) * kGravity * kDegPerRad;
   nlohmann::ordered_json out;
   out["speed_mps"] = v;
   out["understeer_gradient_deg_per_g"] = Slope(ay_g, delta_deg) - ackermann_deg_per_g;
   out["roll_gradient_deg_per_g"] = Slope(ay_g, roll_deg);
   out["max_ay_mps2"] = peak;
-  out["max_ay_over_mu_g"] = peak / kG;
+  out["max_ay_over_mu_g"] = peak / kGravity;
   out["samples_in_linear_range"] = ay_g.size();
   out["state_hash"] = Hex(run.vehicle().StateHash());
   return out;
@@ -274,10 +276,13 @@ nlohmann::ordered_json StepSteer(const physics::VehicleParams& p, const Maneuver
                                  std::string* csv) {
   constexpr double kStepTime = 1.0;  // s
   constexpr double kDuration = 6.0;  // s
-  const double v = m.step_steer_speed_kmh * kKmh;
+  const double v = m.step_steer_speed_kmh * kMpsPerKmh;
   // steering-wheel angle for the target lateral acceleration by the linear single-track model
-  // with a nominal 2.5 deg/g understeer gradient (the result reports the acceleration reached)
-  const double delta_road = (p.wheelbase() / (v * v) + 2.5 / kDeg / kG) * m.step_steer_ay;
+  // with the car's nominal understeer gradient, the one the grip estimate corrects for (the
+  // result reports the acceleration reached)
+  const double understeer = control::DisturbanceEstimatorParams{}.understeer_deg_per_g;
+  const double delta_road =
+      (p.wheelbase() / (v * v) + understeer / kDegPerRad / kGravity) * m.step_steer_ay;
   const double target = delta_road * p.steering.ratio;
   const Environment env(1.0);
   Run run(p, env, m.dt, "step", csv);
@@ -312,8 +317,8 @@ nlohmann::ordered_json StepSteer(const physics::VehicleParams& p, const Maneuver
   }
   nlohmann::ordered_json out;
   out["speed_mps"] = v;
-  out["steer_wheel_deg"] = target * kDeg;
-  out["steady_yaw_rate_dps"] = r_ss * kDeg;
+  out["steer_wheel_deg"] = target * kDegPerRad;
+  out["steady_yaw_rate_dps"] = r_ss * kDegPerRad;
   out["steady_ay_mps2"] = ay_ss;
   out["response_time_s"] = t90 - t50;
   out["peak_response_time_s"] = t_peak - t50;
@@ -341,7 +346,7 @@ nlohmann::ordered_json Gust(const physics::VehicleParams& p, const ManeuverSetti
   def.segments = {straight};
   const physics::Track track(def, 0.1);
   const Environment env(track);
-  const double v = m.gust_speed_kmh * kKmh;
+  const double v = m.gust_speed_kmh * kMpsPerKmh;
   Run run(p, env, m.dt, "gust", csv);
   run.vehicle().Reset({.speed = v});
   control::SpeedController speed({});
@@ -362,7 +367,7 @@ nlohmann::ordered_json Gust(const physics::VehicleParams& p, const ManeuverSetti
   out["speed_mps"] = v;
   out["gust_peak_mps"] = m.gust_peak_mps;
   out["gust_length_m"] = m.gust_length_m;
-  out["peak_yaw_rate_dps"] = peak_r * kDeg;
+  out["peak_yaw_rate_dps"] = peak_r * kDegPerRad;
   out["peak_ay_mps2"] = peak_ay;
   out["drift_1s_after_centre_m"] = drift;
   // the gust blows from the left, toward -y: downwind is a negative drift and yaw
@@ -396,7 +401,7 @@ nlohmann::ordered_json SlopeHold(const physics::VehicleParams& p, const Maneuver
 nlohmann::ordered_json ActuatorStep(const physics::VehicleParams& p, const ManeuverSettings& m,
                                     std::string* csv) {
   constexpr double kStepTime = 0.1;  // s
-  constexpr double kTarget = 180.0 / kDeg;
+  constexpr double kTarget = 180.0 / kDegPerRad;
   const Environment env(1.0);
   Run run(p, env, m.dt, "actuator", csv);
   run.vehicle().Reset({.speed = 5.0});
@@ -406,7 +411,7 @@ nlohmann::ordered_json ActuatorStep(const physics::VehicleParams& p, const Maneu
   run.Drive(1.0, [&](const VehicleState& s) {
     if (s.steer_wheel >= 0.1 * kTarget && s.steer_wheel <= 0.9 * kTarget) {
       ramp_t.push_back(s.t);
-      ramp_angle.push_back(s.steer_wheel * kDeg);
+      ramp_angle.push_back(s.steer_wheel * kDegPerRad);
     }
     if (t_done < 0 && s.steer_wheel >= kTarget - 1e-9)
       t_done = s.t;
@@ -416,7 +421,7 @@ nlohmann::ordered_json ActuatorStep(const physics::VehicleParams& p, const Maneu
   out["limit_dps"] = p.steering.rate_limit_dps;
   out["rate_dps"] = Slope(ramp_t, ramp_angle);
   out["time_to_target_s"] = t_done - kStepTime;
-  out["final_deg"] = run.vehicle().state().steer_wheel * kDeg;
+  out["final_deg"] = run.vehicle().state().steer_wheel * kDegPerRad;
   out["state_hash"] = Hex(run.vehicle().StateHash());
   return out;
 }

@@ -7,7 +7,6 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -15,14 +14,13 @@
 #include "app/config_keys.h"
 #include "app/csv_cursor.h"
 #include "app/vehicle_keys.h"
+#include "physics/units.h"
 
 namespace teleopsim::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kRad = std::numbers::pi / 180.0;
-constexpr double kKmh = 1.0 / 3.6;
 // rows further apart than twice the speed's worth plus this are a reset: never blend across one
 constexpr double kJumpSlack_m = 1.0;
 constexpr double kTimeSlack_s = 1e-9;  // a solve logged at t (3 decimals) counts at t
@@ -108,8 +106,8 @@ std::vector<TimeseriesRow> ParseTimeseries(const std::string& text, const std::s
     r.region = f[at[kRegion]].text;
     r.X_WV = {num(kX), num(kY), num(kYaw)};
     r.speed = num(kV);
-    r.steer_wheel = num(kSteerWheel) * kRad;
-    r.road_wheel = num(kRoadWheel) * kRad;
+    r.steer_wheel = num(kSteerWheel) * units::kRadPerDeg;
+    r.road_wheel = num(kRoadWheel) * units::kRadPerDeg;
     r.cte = num(kCte);
     r.tau1 = num(kTau1);
     r.tau2 = num(kTau2);
@@ -187,7 +185,7 @@ RecordedRun RecordedRun::Read(const fs::path& dir) {
   try {
     const nlohmann::json summary = nlohmann::json::parse(ReadText(summary_file));
     run.mode_ = summary.at("mode").get<std::string>();
-    run.v_ref_mps_ = summary.at("speed_kmh").get<double>() * kKmh;
+    run.v_ref_mps_ = summary.at("speed_kmh").get<double>() * units::kMpsPerKmh;
     run.track_name_ = summary.at("track").get<std::string>();
     run.vehicle_name_ = summary.at("vehicle").get<std::string>();
     run.sim_time_s_ = summary.at("sim_time_s").get<double>();

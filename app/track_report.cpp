@@ -4,11 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/atomic_file.h"
+#include "physics/units.h"
 
 namespace teleopsim::app {
 namespace {
-
-constexpr double kMpsPerKmh = 1.0 / 3.6;
 
 // printf into a std::string (GCC 12 has no <format>)
 template <typename... Args>
@@ -34,7 +33,7 @@ TrackReport BuildTrackReport(const physics::Track& track, const physics::SteerRa
     const double gradient = physics::SteeringWheelGradient(p, params);
     for (double v : speeds_kmh) {
       Append(report.steer_rate_csv, "%.4f,%s,%g,%.4f\n", p.s, region, v,
-             physics::SteerRateRequirement(gradient, v * kMpsPerKmh));
+             physics::SteerRateRequirement(gradient, v * units::kMpsPerKmh));
     }
   }
 
@@ -65,7 +64,7 @@ TrackReport BuildTrackReport(const physics::Track& track, const physics::SteerRa
     region["max_steer_gradient_deg_per_m"] = gradient;
     nlohmann::ordered_json by_speed = nlohmann::ordered_json::array();
     for (double v : speeds_kmh) {
-      const double rate = physics::SteerRateRequirement(gradient, v * kMpsPerKmh);
+      const double rate = physics::SteerRateRequirement(gradient, v * units::kMpsPerKmh);
       by_speed.push_back({{"speed_kmh", v},
                           {"max_steer_rate_dps", rate},
                           {"over_limit", rate > params.limit_dps}});

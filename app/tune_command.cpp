@@ -11,6 +11,7 @@
 #include "app/run_keys.h"
 #include "app/vehicle_keys.h"
 #include "control/gains_table.h"
+#include "physics/units.h"
 
 namespace teleopsim::app {
 namespace {
@@ -75,7 +76,8 @@ int TuneSrpt(const TuneOptions& o) {
                       a.mean_speed_mps, r.resets > 0 ? 1 : 0);
         curves += row;
         sum += a.rms_cte_m;
-        admissible = admissible && r.resets == 0 && a.mean_speed_mps >= kMinSpeedShare * v / 3.6;
+        admissible = admissible && r.resets == 0 &&
+                     a.mean_speed_mps >= kMinSpeedShare * v / units::kKmhPerMps;
         progress.Step("w_lat " + std::to_string(static_cast<int>(w_lat)) + " w_yaw " +
                       std::to_string(static_cast<int>(w_yaw)));
       }

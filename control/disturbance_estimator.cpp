@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "control/grip_limit.h"
+#include "physics/units.h"
 
 namespace teleopsim::control {
 namespace {
@@ -36,7 +36,7 @@ void DisturbanceEstimator::Reset() {
 void DisturbanceEstimator::UpdateCapacity(double speed, double yaw_rate, double road_wheel,
                                           double dt) {
   const double achieved = speed * yaw_rate;
-  constexpr double kRadPerDegPerG = std::numbers::pi / 180.0 / 9.81;
+  constexpr double kRadPerDegPerG = units::kRadPerDeg / units::kGravity;
   const double delta = road_wheel - params_.understeer_deg_per_g * kRadPerDegPerG * achieved;
   const double demand = speed * speed * KinematicsAt(params_, delta).curvature;
   const double observed = std::abs(demand) < params_.min_demand_mps2

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace teleopsim::control {
@@ -97,6 +98,7 @@ double SlipAngle(const KinematicModelParams& params, double road_wheel) {
 }
 
 double RoadWheelRateLimit(const KinematicModelParams& params) {
+  // not * units::kRadPerDeg: for some rates that rounds differently, and results would change
   return params.steer_rate_limit_dps * std::numbers::pi / 180.0 / params.steer_ratio;
 }
 

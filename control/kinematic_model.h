@@ -1,8 +1,7 @@
 #pragma once
 
-#include <numbers>
-
 #include "control/messages.h"
+#include "physics/units.h"
 
 namespace teleopsim::control {
 
@@ -13,10 +12,10 @@ struct KinematicModelParams {
   double cg_to_rear_m = 1.4;            // lR, CG to rear axle, m
   double steer_ratio = 16.0;            // steering-wheel angle / road-wheel angle, 16
   double steer_rate_limit_dps = 360.0;  // actuator rate at the steering wheel, deg/s
-  double max_road_wheel_rad = 35.0 * std::numbers::pi / 180.0;  // road-wheel bound, rad (35 deg)
-  double speed_gain = 1.5;      // nominal speed loop toward V_ref, 1/s
-  double max_accel_mps2 = 3.0;  // speed-loop bound, m/s^2
-  double max_decel_mps2 = 6.0;  // speed-loop bound (positive), m/s^2
+  double max_road_wheel_rad = 35.0 * units::kRadPerDeg;  // road-wheel bound, rad (35 deg)
+  double speed_gain = 1.5;                               // nominal speed loop toward V_ref, 1/s
+  double max_accel_mps2 = 3.0;                           // speed-loop bound, m/s^2
+  double max_decel_mps2 = 6.0;                           // speed-loop bound (positive), m/s^2
 };
 
 struct KinematicState {

@@ -2,10 +2,10 @@
 
 #include <limits>
 #include <memory>
-#include <numbers>
 #include <vector>
 
 #include "control/messages.h"
+#include "physics/units.h"
 
 namespace teleopsim::control {
 
@@ -22,9 +22,9 @@ struct NmpcParams {
   double wheelbase_m = 2.7;   // L, m
   double cg_to_rear_m = 1.4;  // lR, m
   // Bounds.
-  double max_road_wheel_rad = 35.0 * std::numbers::pi / 180.0;  // |delta|, rad (35 deg)
+  double max_road_wheel_rad = 35.0 * units::kRadPerDeg;  // |delta|, rad (35 deg)
   // Steering actuator at the road wheel: 360 deg/s at the steering wheel / ratio 16, rad/s.
-  double max_steer_rate_radps = 22.5 * std::numbers::pi / 180.0;
+  double max_steer_rate_radps = 22.5 * units::kRadPerDeg;
   double max_accel_mps2 = 3.0;  // m/s^2
   double max_decel_mps2 = 6.0;  // positive, m/s^2
   // Cost weights.

@@ -1,4 +1,5 @@
-# physics/: track geometry and surface, the Bullet world, vehicle, tyres, aero and gust.
+# physics/: track geometry and surface, the Bullet world, vehicle, tyres, aero and gust; units.h,
+# the conversions and constants physics, control and app share.
 add_library(teleopsim_physics STATIC
   aero.cpp
   drive_control.cpp

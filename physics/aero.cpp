@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "physics/units.h"
 
 namespace teleopsim::physics {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 double Interpolate(const AeroParams& p, const std::array<double, AeroParams::kTable>& table,
                    double angle_deg) {
@@ -34,7 +33,7 @@ AeroLoads ComputeAero(const AeroParams& params, const Eigen::Vector3d& air_veloc
     return loads;
   loads.relative_angle = std::atan2(side, head);
   // the table covers 0-90 deg; air from behind uses the mirrored angle
-  double angle = std::abs(loads.relative_angle) * kRadToDeg;
+  double angle = std::abs(loads.relative_angle) * units::kDegPerRad;
   const double fore = angle <= 90.0 ? 1.0 : -1.0;
   if (angle > 90.0)
     angle = 180.0 - angle;

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "physics/units.h"
 
 namespace teleopsim::physics {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
 // d/ds atan(L k(s)) = L k' / (1 + (L k)^2)
 double Gradient(double curvature, double sharpness, const SteerRateParams& p) {
   const double lk = p.wheelbase_m * curvature;
-  return p.steer_ratio * kDegPerRad * std::abs(p.wheelbase_m * sharpness) / (1.0 + lk * lk);
+  return p.steer_ratio * units::kDegPerRad * std::abs(p.wheelbase_m * sharpness) / (1.0 + lk * lk);
 }
 
 }  // namespace

@@ -273,6 +273,7 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
     RejectUnknownKeys(t, {"x_m", "y_m", "heading_deg"}, w);
     track.start_x_m = OptionalNumber(t, "x_m", 0.0, w);
     track.start_y_m = OptionalNumber(t, "y_m", 0.0, w);
+    // not * units::kRadPerDeg: for some headings that rounds differently, and results would change
     track.start_heading_rad = OptionalNumber(t, "heading_deg", 0.0, w) * std::numbers::pi / 180.0;
   }
 

@@ -9,15 +9,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 
 #include "physics/aero.h"
+#include "physics/units.h"
 
 namespace teleopsim::physics {
 namespace {
 
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-constexpr double kGravity = 9.81;       // m/s^2 (the reference loads 4275 / 3970 N use it)
+using units::kGravity;
+using units::kRadPerDeg;
+
 constexpr double kSpinSmoothing = 1.0;  // rad/s; rolling-resistance torque fades in below it
 const Eigen::Vector3d kAxisDown_B(0.0, 0.0, -1.0);  // suspension travel direction in B
 

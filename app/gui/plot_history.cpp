@@ -1,14 +1,10 @@
 #include "app/gui/plot_history.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "physics/units.h"
 
 namespace teleopsim::app::gui {
-
-namespace {
-constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kKmh = 3.6;
-}  // namespace
 
 bool PlotHistory::Due(double t) const {
   return points_.empty() || t >= points_.back().t + 1.0 / kRate_hz - 1e-9;
@@ -22,9 +18,9 @@ void PlotHistory::Add(const FrameSample& sample, std::optional<double> solve_ms)
   Point p;
   p.t = sample.t;
   p.cte_m = static_cast<float>(sample.cte);
-  p.speed_kmh = static_cast<float>(sample.speed * kKmh);
-  p.v_ref_kmh = static_cast<float>(sample.v_ref * kKmh);
-  p.steer_deg = static_cast<float>(sample.steer_wheel * kDeg);
+  p.speed_kmh = static_cast<float>(sample.speed * units::kKmhPerMps);
+  p.v_ref_kmh = static_cast<float>(sample.v_ref * units::kKmhPerMps);
+  p.steer_deg = static_cast<float>(sample.steer_wheel * units::kDegPerRad);
   if (!points_.empty()) {
     const Point& last = points_.back();
     p.steer_rate_dps = static_cast<float>((p.steer_deg - last.steer_deg) / (p.t - last.t));

@@ -11,6 +11,7 @@
 #include "app/run_keys.h"
 #include "app/timeseries_reader.h"
 #include "app/vehicle_keys.h"
+#include "physics/units.h"
 
 namespace teleopsim::app {
 namespace {
@@ -58,7 +59,7 @@ TEST(ClosedLoop, EveryAvailableModeFinishesTheTrack) {
     EXPECT_TRUE(r.finished) << m.name;
     EXPECT_EQ(r.resets, 0) << m.name;
     EXPECT_LT(r.lap.max_cte_m, 1.5) << m.name;
-    EXPECT_NEAR(r.lap.mean_speed_mps, 20.0 / 3.6, 0.5) << m.name;
+    EXPECT_NEAR(r.lap.mean_speed_mps, 20.0 / units::kKmhPerMps, 0.5) << m.name;
     ASSERT_EQ(r.regions.size(), 3u);
     for (const RegionMetrics& region : r.regions)
       EXPECT_GT(region.time_s, 1.0) << m.name;
@@ -223,7 +224,7 @@ TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
     EXPECT_EQ(r.nmpc.failed, 0) << mode;
     // the steer-rate limited double lane change: the NMPC slows down and stays close
     EXPECT_LT(r.regions[2].rms_cte_m, 0.5) << mode;
-    EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / 3.6) << mode;
+    EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / units::kKmhPerMps) << mode;
     // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
     // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
     const GripRange a = CapacityRange(r.nmpc_csv, 0.0, r.regions[0].time_s);
@@ -259,7 +260,8 @@ TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
     const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(mode, 20, 1), false);
     EXPECT_TRUE(r.finished) << mode;
     EXPECT_LT(r.lap.rms_cte_m, 0.3) << mode;
-    EXPECT_GT(r.lap.mean_speed_mps, 0.8 * 20.0 / 3.6) << mode << ": the NMPC must not crawl";
+    EXPECT_GT(r.lap.mean_speed_mps, 0.8 * 20.0 / units::kKmhPerMps)
+        << mode << ": the NMPC must not crawl";
   }
 }
 

@@ -11,11 +11,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
-#include <numbers>
 #include <set>
 #include <thread>
 
 #include "app/timeseries_reader.h"
+#include "physics/units.h"
 #include "render/png_sink.h"
 #include "tests/app/run_cli.h"
 
@@ -250,7 +250,7 @@ TEST(TimeseriesReader, NamesTheLineAndColumnOfAMalformedField) {
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_EQ(rows[0].region, "A");
   EXPECT_DOUBLE_EQ(rows[0].X_WV.x, 1.5);
-  EXPECT_NEAR(rows[0].steer_wheel, 9.0 * std::numbers::pi / 180.0, 1e-12);
+  EXPECT_NEAR(rows[0].steer_wheel, 9.0 * teleopsim::units::kRadPerDeg, 1e-12);
   EXPECT_FALSE(rows[0].delayed.has_value());
   EXPECT_DOUBLE_EQ(rows[0].wind_across, 3.0);
 

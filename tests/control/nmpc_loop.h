@@ -10,6 +10,7 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc.h"
+#include "physics/units.h"
 #include "tests/control/reference_path.h"
 
 namespace teleopsim::control::testing_nmpc {
@@ -41,9 +42,9 @@ constexpr double kWrapTol = 1e-8;
 // 4.5 mm, about 3x (nmpc.h quotes 1.4 cm on the circle-then-slalom benchmark).
 constexpr double kSettledCapTol = 0.015;  // m
 
-constexpr double kSpeed = 26.0 / 3.6;  // m/s
-constexpr double kDt = 0.02;           // NMPC period, s
-constexpr double kLookahead = 1.0;     // reference this far ahead at V_ref, s
+constexpr double kSpeed = 26.0 / units::kKmhPerMps;  // m/s
+constexpr double kDt = 0.02;                         // NMPC period, s
+constexpr double kLookahead = 1.0;                   // reference this far ahead at V_ref, s
 constexpr auto kConstantSpeed = [](double) { return kSpeed; };
 
 using testing_path::ReferencePath;

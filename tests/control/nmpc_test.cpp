@@ -21,6 +21,7 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc_problem.h"
+#include "physics/units.h"
 #include "tests/control/nmpc_loop.h"
 #include "tests/control/reference_path.h"
 
@@ -369,7 +370,7 @@ TEST(Nmpc, SpeedAboveALoweredLimitStaysFeasible) {
   const NmpcParams params;
   Nmpc nmpc(params);
   const Circle circle;
-  const double low = 15.0 / 3.6;
+  const double low = 15.0 / units::kKmhPerMps;
   const LoopResult r = RunLoop(
       &nmpc, circle.path, circle.Start(), [&](double t) { return t < 0.5 ? kSpeed : low; }, 150);
   for (std::size_t i = 0; i < r.outputs.size(); ++i) {

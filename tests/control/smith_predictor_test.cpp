@@ -15,6 +15,7 @@
 
 #include "control/kinematic_model.h"
 #include "control/messages.h"
+#include "physics/units.h"
 
 namespace teleopsim::control {
 namespace {
@@ -270,7 +271,7 @@ TEST(StepKinematic, ConstantSteerDrivesTheClosedFormCircle) {
 
 TEST(StepKinematic, ActuatorMovesAtExactlyTheRateLimitAndStopsAtTheBound) {
   const KinematicModelParams params;
-  const double rate = 360.0 / 16.0 * std::numbers::pi / 180.0;
+  const double rate = 360.0 / 16.0 * units::kRadPerDeg;
   EXPECT_NEAR(RoadWheelRateLimit(params), rate, kClosedFormAngleTol);
   constexpr double kDt = 0.01;
   KinematicState s{{}, 5.0, 0.0};

@@ -3,23 +3,23 @@
 
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include "physics/units.h"
 
 namespace teleopsim::physics {
 namespace {
 
+using units::kDegPerRad;
+using units::kMpsPerKmh;
+
 const std::filesystem::path kAssets = TELEOPSIM_ASSET_DIR;
-constexpr double kKmh = 1.0 / 3.6;
 
 TEST(SteerRate, GradientOfAClothoidThroughZero) {
   const SteerRateParams params;
   CenterlinePoint p;
   p.sharpness = 0.02;
-  EXPECT_NEAR(SteeringWheelGradient(p, params), 16.0 * 2.7 * 0.02 * 180.0 / std::numbers::pi,
-              1e-12);
+  EXPECT_NEAR(SteeringWheelGradient(p, params), 16.0 * 2.7 * 0.02 * kDegPerRad, 1e-12);
   p.curvature = 0.1;  // 1 + (L k)^2 = 1.0729
-  EXPECT_NEAR(SteeringWheelGradient(p, params),
-              16.0 * 2.7 * 0.02 * 180.0 / std::numbers::pi / 1.0729, 1e-9);
+  EXPECT_NEAR(SteeringWheelGradient(p, params), 16.0 * 2.7 * 0.02 * kDegPerRad / 1.0729, 1e-9);
 }
 
 TEST(SteerRate, PaperTrackExceedsTheActuatorOnlyInCAndHAbove22Kmh) {
@@ -36,10 +36,10 @@ TEST(SteerRate, PaperTrackExceedsTheActuatorOnlyInCAndHAbove22Kmh) {
     }
     EXPECT_NEAR(g_samples, g, 1e-3 * g + 1e-12) << r.name;
     if (r.name == "C" || r.name == "H") {
-      EXPECT_LE(SteerRateRequirement(g, 22.0 * kKmh), params.limit_dps) << r.name;
-      EXPECT_GT(SteerRateRequirement(g, 24.0 * kKmh), params.limit_dps) << r.name;
+      EXPECT_LE(SteerRateRequirement(g, 22.0 * kMpsPerKmh), params.limit_dps) << r.name;
+      EXPECT_GT(SteerRateRequirement(g, 24.0 * kMpsPerKmh), params.limit_dps) << r.name;
     } else {
-      EXPECT_LT(SteerRateRequirement(g, 26.0 * kKmh), params.limit_dps) << r.name;
+      EXPECT_LT(SteerRateRequirement(g, 26.0 * kMpsPerKmh), params.limit_dps) << r.name;
     }
   }
 }

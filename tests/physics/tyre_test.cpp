@@ -10,6 +10,8 @@
 #include <numbers>
 #include <vector>
 
+#include "physics/units.h"
+
 namespace teleopsim::physics {
 namespace {
 
@@ -54,8 +56,8 @@ constexpr double kRollbackFactor = 1.5;
 constexpr double kDt = 1e-3;           // s, the simulator's step
 constexpr double kLoadFront = 4275.0;  // N, static front wheel load
 constexpr double kLoadRear = 3970.0;   // N, static rear wheel load
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kGravity = 9.81;  // m/s^2
+using units::kGravity;
+using units::kRadPerDeg;
 
 struct Peak {
   double slip = 0.0;
@@ -129,14 +131,15 @@ TEST(TyrePureSlip, ReferenceFiguresAt4275N) {
   EXPECT_NEAR(px.force, mu_x * kLoadFront, kPeakTol * kLoadFront);
   EXPECT_NEAR(py.force, mu_y * kLoadFront, kPeakTol * kLoadFront);
   EXPECT_NEAR(px.slip, 0.15, kReferenceTol * 0.15);
-  EXPECT_NEAR(py.slip, 10.9 * kDeg, kReferenceTol * 10.9 * kDeg);
+  EXPECT_NEAR(py.slip, 10.9 * kRadPerDeg, kReferenceTol * 10.9 * kRadPerDeg);
 }
 
 TEST(TyrePureSlip, SignConvention) {
   const TyreParams p;
   EXPECT_GT(PureLongitudinalForce(p, kLoadFront, 1.0, 0.05), 0.0);  // driving
   EXPECT_LT(PureLongitudinalForce(p, kLoadFront, 1.0, -0.05), 0.0);
-  EXPECT_LT(PureLateralForce(p, kLoadFront, 1.0, 2.0 * kDeg), 0.0);  // opposes leftward sliding
+  // opposes leftward sliding
+  EXPECT_LT(PureLateralForce(p, kLoadFront, 1.0, 2.0 * kRadPerDeg), 0.0);
   EXPECT_EQ(PureLongitudinalForce(p, kLoadFront, 1.0, 0.0), 0.0);
   EXPECT_EQ(PureLateralForce(p, kLoadFront, 1.0, 0.0), 0.0);
 }
@@ -238,7 +241,7 @@ TEST(TyreCombinedSlip, NeverOutsideTheFrictionEllipse) {
 
 TEST(TyreCombinedSlip, LateralForceFallsAsLongitudinalSlipRises) {
   const TyreParams p;
-  const double alpha = 4.0 * kDeg;
+  const double alpha = 4.0 * kRadPerDeg;
   double previous = std::abs(CombinedForce(p, kLoadFront, 1.0, 0.0, alpha).fy);
   for (int i = 1; i <= 100; ++i) {
     const double fy = std::abs(CombinedForce(p, kLoadFront, 1.0, 0.01 * i, alpha).fy);
@@ -298,15 +301,15 @@ TEST(TyreRobustness, InTheAirNoForceAndTheDeflectionsDecay) {
 TEST(TyreRelaxation, SteadyStateMatchesTheCombinedSlipForces) {
   const TyreParams p;
   const double vx = 20.0;
-  const TyreInput in{kLoadFront, 0.8, vx, vx * std::tan(3.0 * kDeg), vx * 1.05};
+  const TyreInput in{kLoadFront, 0.8, vx, vx * std::tan(3.0 * kRadPerDeg), vx * 1.05};
   TyreSlipState state;
   TyreOutput out;
   for (int i = 0; i < 2000; ++i) {  // 40 m, ~80 relaxation lengths
     out = StepTyre(p, in, kDt, &state);
   }
   EXPECT_NEAR(out.slip_ratio, 0.05, kRoundingTol);
-  EXPECT_NEAR(out.slip_angle, 3.0 * kDeg, kRoundingTol);
-  const TyreForce f = CombinedForce(p, kLoadFront, 0.8, 0.05, 3.0 * kDeg);
+  EXPECT_NEAR(out.slip_angle, 3.0 * kRadPerDeg, kRoundingTol);
+  const TyreForce f = CombinedForce(p, kLoadFront, 0.8, 0.05, 3.0 * kRadPerDeg);
   EXPECT_NEAR(out.fx, f.fx, kRoundingTol * kLoadFront);
   EXPECT_NEAR(out.fy, f.fy, kRoundingTol * kLoadFront);
   EXPECT_GT(out.fx, 0.0);

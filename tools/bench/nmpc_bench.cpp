@@ -17,19 +17,21 @@
 #include "control/kinematic_model.h"
 #include "control/messages.h"
 #include "control/nmpc.h"
+#include "physics/units.h"
 #include "tests/control/reference_path.h"
 
 namespace {
 
 using namespace teleopsim::control;
+using teleopsim::units::kKmhPerMps;
 
-constexpr double kSpeed = 26.0 / 3.6;   // m/s
-constexpr double kDt = 0.02;            // NMPC period, s
-constexpr double kLookahead = 1.0;      // reference this far ahead at V_ref, s
-constexpr int kSolves = 1000;           // 20 s
-constexpr double kRadius = 10.0;        // m
-constexpr double kCircleEnd = 90.0;     // m of path
-constexpr double kRampEnd = 100.0;      // curvature back to 0 over 10 m
+constexpr double kSpeed = 26.0 / kKmhPerMps;  // m/s
+constexpr double kDt = 0.02;                  // NMPC period, s
+constexpr double kLookahead = 1.0;            // reference this far ahead at V_ref, s
+constexpr int kSolves = 1000;                 // 20 s
+constexpr double kRadius = 10.0;              // m
+constexpr double kCircleEnd = 90.0;           // m of path
+constexpr double kRampEnd = 100.0;            // curvature back to 0 over 10 m
 constexpr double kSlalomKappa = 0.07;   // 1/m: steering rate 2 pi L kappa V / period = 0.31 rad/s
 constexpr double kSlalomPeriod = 24.0;  // m
 

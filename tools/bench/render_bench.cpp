@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "physics/track.h"
+#include "physics/units.h"
 #include "render/osmesa_context.h"
 #include "render/png_sink.h"
 #include "render/renderer.h"
@@ -80,7 +81,7 @@ render::FrameScene PaperFrame() {
   const Eigen::Vector2d wind = track.WindAt(kCarS);
   f.wind.push_back({At(track, kCarS, 3.0), {wind.x(), wind.y()}});
   f.hud.mode = "delay-srpt";
-  f.hud.v_ref_mps = 26.0 / 3.6;
+  f.hud.v_ref_mps = 26.0 / units::kKmhPerMps;
   f.hud.speed_mps = 7.1;
   f.hud.region.push_back('C');  // not = "C": GCC 12 -O3 reports a false -Wrestrict
   for (int i = 0; i < 300; ++i) {

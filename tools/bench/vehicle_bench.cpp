@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "physics/environment.h"
+#include "physics/units.h"
 #include "physics/vehicle.h"
 
 namespace {
@@ -14,14 +15,14 @@ using namespace teleopsim::physics;
 // put back every `reset_after` simulated seconds to stay on the track.
 void StepCar(benchmark::State& state, const Environment& env, double reset_after) {
   Vehicle car(VehicleParams{}, env, 1e-3);
-  car.Reset({.speed = 26.0 / 3.6});
+  car.Reset({.speed = 26.0 / teleopsim::units::kKmhPerMps});
   double t = 0.0;
   for (auto _ : state) {
     car.Step({0.6 * std::sin(t), 0.2});
     t += 1e-3;
     if (t > reset_after) {
       state.PauseTiming();
-      car.Reset({.speed = 26.0 / 3.6});
+      car.Reset({.speed = 26.0 / teleopsim::units::kKmhPerMps});
       t = 0.0;
       state.ResumeTiming();
     }

@@ -12,6 +12,7 @@
 #include "app/csv_cursor.h"
 #include "app/run_setup.h"
 #include "app/vehicle_keys.h"
+#include "physics/units.h"
 #include "tests/temp_dir_test.h"
 
 namespace teleopsim::app::gui {
@@ -253,7 +254,7 @@ TEST(PlotHistory, SamplesOnItsGridAndRestartsWhenTimeGoesBack) {
     plots.Add(s, 1.5);
   }
   EXPECT_EQ(plots.points().size(), 101u);
-  EXPECT_NEAR(plots.points().back().steer_rate_dps, 180.0 / 3.14159265358979, 1e-3);
+  EXPECT_NEAR(plots.points().back().steer_rate_dps, units::kDegPerRad, 1e-3);
   EXPECT_EQ(plots.points().back().solve_ms, 1.5F);
   s.t = 0.5;
   plots.Add(s, std::nullopt);
