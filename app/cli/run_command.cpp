@@ -111,7 +111,7 @@ int Run(const RunOptions& o) {
 CommandRunner AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "one closed-loop run of a mode over the track");
-  cmd->add_option("--mode", options->mode, "teleoperation mode: " + AvailableModeNames());
+  cmd->add_option("--mode", options->mode, "teleoperation mode: " + ModeNames());
   cmd->add_option("--speed", options->speed_kmh, "V_ref, km/h (0, 60]");
   cmd->add_option("--seed", options->seed, "seed of the network delays");
   options->config.AddTo(*cmd);

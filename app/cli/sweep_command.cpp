@@ -53,7 +53,7 @@ std::vector<ModeInfo> ParseModes(const std::string& list) {
   std::vector<ModeInfo> modes;
   if (list == "all") {
     for (const ModeInfo& m : Modes()) {
-      if (m.available && !m.human)
+      if (!m.human)
         modes.push_back(m);
     }
     return modes;
@@ -63,11 +63,8 @@ std::vector<ModeInfo> ParseModes(const std::string& list) {
   while (std::getline(in, name, ',')) {
     const auto mode = FindMode(name);
     if (!mode) {
-      throw std::runtime_error("--modes: unknown mode '" + name + "' (one of " +
-                               AvailableModeNames() + ", or all)");
-    }
-    if (!mode->available) {
-      throw std::runtime_error("--modes: mode '" + name + "' is not available in this version");
+      throw std::runtime_error("--modes: unknown mode '" + name + "' (one of " + ModeNames() +
+                               ", or all)");
     }
     if (mode->human)
       throw std::runtime_error("--modes: mode '" + name + "' needs a person (teleopsim-gui)");

@@ -12,11 +12,6 @@ namespace teleopsim::app {
 
 RunSetup PrepareRun(const Config& config) {
   RunSettings settings = RunSettingsFrom(config);
-  if (!settings.mode.available) {
-    throw std::runtime_error(
-        "mode '" + std::string(settings.mode.name) +
-        "' is not available in this version; available: " + AvailableModeNames());
-  }
   // a delay model the keys' ranges allow but the model cannot sample fails here, not mid-run
   for (const auto& [link, delays] : {std::pair{"delay.downlink", &settings.downlink},
                                      std::pair{"delay.uplink", &settings.uplink}}) {

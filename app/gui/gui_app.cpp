@@ -11,8 +11,6 @@ namespace teleopsim::app::gui {
 
 namespace {
 
-constexpr double kFrameBudget_s = 0.030;  // wall time one display frame may spend stepping
-
 std::string Set(const std::string& key, double value) {
   char text[96];
   std::snprintf(text, sizeof text, "%s=%.9g", key.c_str(), value);
@@ -72,10 +70,8 @@ RunForm RunForm::From(const Config& config) {
 }
 
 GuiApp::GuiApp(Options options) : options_(std::move(options)) {
-  for (const ModeInfo& m : Modes()) {
-    if (m.available)
-      modes_.emplace_back(m.name);
-  }
+  for (const ModeInfo& m : Modes())
+    modes_.emplace_back(m.name);
   tracks_ = TomlFiles(AssetDir() / "tracks");
   vehicles_ = TomlFiles(AssetDir() / "vehicles");
   try {
@@ -216,7 +212,7 @@ void GuiApp::Update(double wall_s, const HumanControls& controls) {
     return;
   live_->SetHumanSteer(stick_.value());
   if (!paused_)
-    Guarded([&] { live_->Advance(wall_s, rate_, kFrameBudget_s); });
+    Guarded([&] { live_->Advance(wall_s, rate_, options_.frame_budget_s); });
   // a run that has ended is saved at once, so a human drive is never lost
   if (live_ && live_->done())
     SaveLive();

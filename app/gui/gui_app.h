@@ -60,6 +60,10 @@ class GuiApp {
     std::optional<std::filesystem::path> scenario;  // --config
     std::vector<std::string> sets;                  // --set, on top of the form
     std::filesystem::path save_root = "gui_runs";   // run directories are written under it
+    // Wall time one display frame may spend stepping the run, s; what does not fit is dropped so
+    // the window stays responsive. Infinite: every frame steps all its simulated time, however
+    // slow the machine (the smoke test, whose result must not depend on load).
+    double frame_budget_s = 0.030;
   };
   // Rate choices of simulated to wall time; 0 is as fast as possible.
   static constexpr float kRates[] = {0.25F, 0.5F, 1.0F, 2.0F, 4.0F, 8.0F, 0.0F};

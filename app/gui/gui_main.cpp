@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "app/gui/glfw_context.h"
@@ -98,6 +99,8 @@ int Run(const Args& args) {
       options.scenario = args.config_file;
     options.sets = args.sets;
     options.save_root = args.save_root;
+    if (args.smoke)
+      options.frame_budget_s = std::numeric_limits<double>::infinity();
     GuiApp app(options);
     if (!args.mode.empty())
       app.form().mode = args.mode;

@@ -79,10 +79,12 @@ struct Accumulator {
 class ClosedLoop {
  public:
   ClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
-             const RunSettings& settings, bool profile, FrameHook frames, HumanSteer human)
+             const RunSettings& settings, bool profile, FrameHook frames, HumanSteer human,
+             const RunProbes& probes)
       : track_(track),
         frames_(std::move(frames)),
         human_steer_(std::move(human)),
+        probes_(probes),
         params_(vehicle),
         settings_(settings),
         profile_(profile),
@@ -108,7 +110,7 @@ class ClosedLoop {
     }
     if (srpt()) {
       srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
-      srpt_->RecordInputs(settings.nmpc_input_log);
+      srpt_->RecordInputs(probes.nmpc_inputs);
     }
     end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
@@ -192,6 +194,7 @@ class ClosedLoop {
   const physics::Track& track_;
   const FrameHook frames_;
   const HumanSteer human_steer_;
+  const RunProbes probes_;
   long next_frame_ = 0;
   std::size_t next_extra_ = 0;
   std::vector<control::Pose2> nmpc_path_;   // the latest solve's, for frames
@@ -323,8 +326,8 @@ physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, doubl
   const VehicleState& state = vehicle_.state();
   if (srpt_) {
     reference_ = command.X_WR;
-    if (settings_.forced_failures > 0 && !failures_forced_ && t >= settings_.forced_failures_at_s) {
-      srpt_->ForceFailures(settings_.forced_failures);
+    if (probes_.forced_failures > 0 && !failures_forced_ && t >= probes_.forced_failures_at_s) {
+      srpt_->ForceFailures(probes_.forced_failures);
       failures_forced_ = true;
     }
     const control::SrptController::Output out = srpt_->Step(state, command);
@@ -555,9 +558,9 @@ struct ClosedLoopRun::Impl : ClosedLoop {
 
 ClosedLoopRun::ClosedLoopRun(const physics::Track& track, const physics::VehicleParams& vehicle,
                              const RunSettings& settings, bool profile, FrameHook frames,
-                             HumanSteer human)
+                             HumanSteer human, const RunProbes& probes)
     : impl_(std::make_unique<Impl>(track, vehicle, settings, profile, std::move(frames),
-                                   std::move(human))) {}
+                                   std::move(human), probes)) {}
 ClosedLoopRun::~ClosedLoopRun() = default;
 bool ClosedLoopRun::Step() {
   return impl_->Step();
@@ -580,8 +583,8 @@ RunResult ClosedLoopRun::Finish() {
 
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
                         const RunSettings& settings, bool profile, const FrameHook& frames,
-                        HumanSteer human) {
-  ClosedLoopRun run(track, vehicle, settings, profile, frames, std::move(human));
+                        HumanSteer human, const RunProbes& probes) {
+  ClosedLoopRun run(track, vehicle, settings, profile, frames, std::move(human), probes);
   while (run.Step()) {
   }
   return run.Finish();

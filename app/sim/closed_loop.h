@@ -103,7 +103,7 @@ class ClosedLoopRun {
  public:
   ClosedLoopRun(const physics::Track& track, const physics::VehicleParams& vehicle,
                 const RunSettings& settings, bool profile = false, FrameHook frames = {},
-                HumanSteer human = {});
+                HumanSteer human = {}, const RunProbes& probes = {});
   ~ClosedLoopRun();
   ClosedLoopRun(const ClosedLoopRun&) = delete;
   ClosedLoopRun& operator=(const ClosedLoopRun&) = delete;
@@ -127,6 +127,6 @@ class ClosedLoopRun {
 
 RunResult RunClosedLoop(const physics::Track& track, const physics::VehicleParams& vehicle,
                         const RunSettings& settings, bool profile, const FrameHook& frames = {},
-                        HumanSteer human = {});
+                        HumanSteer human = {}, const RunProbes& probes = {});
 
 }  // namespace teleopsim::app

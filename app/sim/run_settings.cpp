@@ -3,19 +3,25 @@
 namespace teleopsim::app {
 
 const std::vector<ModeInfo>& Modes() {
+  using enum DriverKind;
   static const std::vector<ModeInfo> modes = {
-      {Mode::kNoDelayLookahead, "nodelay-lookahead", DriverKind::kLookahead, false, false, true,
-       false},
-      {Mode::kDelayLookahead, "delay-lookahead", DriverKind::kLookahead, true, false, true, false},
-      {Mode::kSmithLookahead, "smith-lookahead", DriverKind::kLookahead, true, true, true, false},
-      {Mode::kNoDelayStanley, "nodelay-stanley", DriverKind::kStanley, false, false, true, false},
-      {Mode::kDelayStanley, "delay-stanley", DriverKind::kStanley, true, false, true, false},
-      {Mode::kSmithStanley, "smith-stanley", DriverKind::kStanley, true, true, true, false},
-      {Mode::kNoDelaySrpt, "nodelay-srpt", DriverKind::kReferencePose, false, false, true, false},
-      {Mode::kDelaySrpt, "delay-srpt", DriverKind::kReferencePose, true, false, true, false},
-      {Mode::kHumanSrpt, "human-srpt", DriverKind::kReferencePose, true, false, true, true},
-      {Mode::kHumanDirect, "human-direct", DriverKind::kHumanSteering, true, false, true, true},
-      {Mode::kHumanSmith, "human-smith", DriverKind::kHumanSteering, true, true, true, true},
+      {.name = "nodelay-lookahead", .driver = kLookahead},
+      {.name = "delay-lookahead", .driver = kLookahead, .delayed = true},
+      {.name = "smith-lookahead", .driver = kLookahead, .delayed = true, .smith = true},
+      {.name = "nodelay-stanley", .driver = kStanley},
+      {.name = "delay-stanley", .driver = kStanley, .delayed = true},
+      {.name = "smith-stanley", .driver = kStanley, .delayed = true, .smith = true},
+      {.name = "nodelay-srpt", .driver = kReferencePose},
+      {.name = "delay-srpt", .driver = kReferencePose, .delayed = true},
+      // a person places the reference pose (paper eq. 6)
+      {.name = "human-srpt", .driver = kReferencePose, .delayed = true, .human = true},
+      // a person steers directly; in human-smith shown the Smith-predicted pose as well
+      {.name = "human-direct", .driver = kHumanSteering, .delayed = true, .human = true},
+      {.name = "human-smith",
+       .driver = kHumanSteering,
+       .delayed = true,
+       .smith = true,
+       .human = true},
   };
   return modes;
 }
@@ -28,12 +34,10 @@ std::optional<ModeInfo> FindMode(std::string_view name) {
   return std::nullopt;
 }
 
-std::string AvailableModeNames() {
+std::string ModeNames() {
   std::string out;
-  for (const ModeInfo& m : Modes()) {
-    if (m.available)
-      out += std::string(out.empty() ? "" : ", ") + m.name;
-  }
+  for (const ModeInfo& m : Modes())
+    out += std::string(out.empty() ? "" : ", ") + m.name;
   return out;
 }
 

@@ -14,38 +14,24 @@
 
 namespace teleopsim::app {
 
-// The eight teleoperation modes of the paper (section IV), docs/design.md section 2.
-enum class Mode {
-  kNoDelayLookahead,
-  kDelayLookahead,
-  kSmithLookahead,
-  kNoDelayStanley,
-  kDelayStanley,
-  kSmithStanley,
-  kNoDelaySrpt,
-  kDelaySrpt,
-  kHumanSrpt,    // a person places the reference pose (paper eq. 6), GUI or recorded input
-  kHumanDirect,  // a person steers directly, GUI or recorded input
-  kHumanSmith,   // a person steers directly, shown the Smith-predicted pose as well
-};
-
 enum class DriverKind { kLookahead, kStanley, kReferencePose, kHumanSteering };
 
+// One teleoperation mode: the paper's eight (section IV) and three with a person in the loop
+// (docs/design.md section 2).
 struct ModeInfo {
-  Mode mode;
-  const char* name;  // as on the command line, e.g. "smith-lookahead"
-  DriverKind driver;
-  bool delayed;    // the network delays apply (otherwise tau1 = tau2 = 0)
-  bool smith;      // the operator sees the Smith-predicted pose
-  bool available;  // implemented in this version
-  bool human;      // driven by a person (teleopsim-gui) or a recorded human input
+  const char* name = "";  // as on the command line, e.g. "smith-lookahead"
+  DriverKind driver = DriverKind::kLookahead;
+  bool delayed = false;  // the network delays apply (otherwise tau1 = tau2 = 0)
+  bool smith = false;    // the operator sees the Smith-predicted pose
+  bool human = false;    // driven by a person (teleopsim-gui) or a recorded human input
 };
 
+// Every mode, the paper's eight first, in the paper's order.
 const std::vector<ModeInfo>& Modes();
 // nullopt for an unknown name
 std::optional<ModeInfo> FindMode(std::string_view name);
-// the names of the modes that can run, comma separated (for messages)
-std::string AvailableModeNames();
+// the names of every mode, comma separated (for messages)
+std::string ModeNames();
 
 // Everything one closed-loop run needs besides the track and the car.
 struct RunSettings {
@@ -66,16 +52,19 @@ struct RunSettings {
   control::SpeedControllerParams speed;
   control::SrptControllerParams srpt;
   double decider_horizon_s = 1.0;  // dt_H of the reference-pose decider (paper 1 s)
-  // test hook (no configuration key): from this time on, this many NMPC solves fail
-  double forced_failures_at_s = -1.0;
-  int forced_failures = 0;
-  // benchmark hook (no configuration key): every NMPC solve's inputs are appended here
-  control::NmpcInputLog* nmpc_input_log = nullptr;
-  double reset_cte_m = 2.5;  // a region past this is reset at its end
+  double reset_cte_m = 2.5;        // a region past this is reset at its end
   double reset_heading_deg = 60.0;
   double lost_cte_m = 8.0;     // past this the region ends at once
   double stall_time_s = 10.0;  // no kStallGainM of progress for this long: lost too; 0 = off
   double end_s = -1.0;         // < 0: the whole track; else stop at this arc length (tuning)
+};
+
+// Instrumentation of one run for tests and benchmarks: no configuration key sets it, and a run
+// without it is the run its settings describe.
+struct RunProbes {
+  double forced_failures_at_s = -1.0;  // from this time on (s) ...
+  int forced_failures = 0;             // ... this many NMPC solves fail (the fallback tests)
+  control::NmpcInputLog* nmpc_inputs = nullptr;  // every NMPC solve's inputs are appended here
 };
 
 }  // namespace teleopsim::app

@@ -14,10 +14,10 @@
 #include <string_view>
 #include <vector>
 
-#include "app/sim/closed_loop.h"
 #include "app/config/config_keys.h"
 #include "app/config/run_keys.h"
 #include "app/config/vehicle_keys.h"
+#include "app/sim/closed_loop.h"
 #include "control/nmpc.h"
 
 namespace {
@@ -52,9 +52,8 @@ const Lap& RecordedLap() {
     const physics::VehicleParams vehicle = app::VehicleParamsFrom(config);
     const physics::Track track = physics::Track::Load(config.GetPath("track.file"));
     Lap recorded;
-    app::RunSettings settings = app::RunSettingsFrom(config);
-    settings.nmpc_input_log = &recorded.log;
-    app::RunClosedLoop(track, vehicle, settings, false);
+    app::RunClosedLoop(track, vehicle, app::RunSettingsFrom(config), false, {}, {},
+                       {.nmpc_inputs = &recorded.log});
     double s = 0.0;
     for (const auto& [measurement, reference] : recorded.log.inputs) {
       s = track.ProjectNear({measurement.X_WV.x, measurement.X_WV.y}, measurement.X_WV.yaw, s).s;

@@ -50,10 +50,10 @@ struct Fixture {
   }
 };
 
-TEST(ClosedLoop, EveryAvailableModeFinishesTheTrack) {
+TEST(ClosedLoop, EveryPaperModeFinishesTheTrack) {
   const Fixture f;
   for (const ModeInfo& m : Modes()) {
-    if (!m.available || m.human)
+    if (m.human)
       continue;
     const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(m.name, 20.0, 1), false);
     EXPECT_TRUE(r.finished) << m.name;
@@ -167,10 +167,10 @@ TEST(ClosedLoop, SrptWritesItsSolvesAndIsReproducibleApartFromSolveTimes) {
 
 TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
   const Fixture f;
-  RunSettings s = f.Settings("delay-srpt", 20, 2);
-  s.forced_failures_at_s = 3.0;
-  s.forced_failures = 6;  // past max_consecutive_failures: shifted plans, the safe tracker, cold
-  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
+  const RunSettings s = f.Settings("delay-srpt", 20, 2);
+  // past max_consecutive_failures: shifted plans, the safe tracker, cold
+  const RunProbes probes{.forced_failures_at_s = 3.0, .forced_failures = 6};
+  const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false, {}, {}, probes);
   EXPECT_TRUE(r.finished);
   EXPECT_EQ(r.nmpc.failed, 6);
   EXPECT_GT(r.nmpc.shifted_plan, 0);
