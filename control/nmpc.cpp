@@ -382,6 +382,32 @@ const NmpcStats& Nmpc::stats() const {
   return impl_->stats;
 }
 
+const char* ToString(NmpcStatus status) {
+  switch (status) {
+    case NmpcStatus::kConverged:
+      return "converged";
+    case NmpcStatus::kCapped:
+      return "capped";
+    case NmpcStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+const char* ToString(NmpcFallback fallback) {
+  switch (fallback) {
+    case NmpcFallback::kNone:
+      return "none";
+    case NmpcFallback::kShiftedPlan:
+      return "shifted_plan";
+    case NmpcFallback::kSafeTracker:
+      return "safe_tracker";
+    case NmpcFallback::kColdStart:
+      return "cold_start";
+  }
+  return "unknown";
+}
+
 const NmpcParams& Nmpc::params() const {
   return impl_->params;
 }

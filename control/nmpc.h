@@ -98,6 +98,11 @@ enum class NmpcFallback {
   kColdStart,    // the solve after the safe tracker, restarted cold, succeeded
 };
 
+// The names nmpc.csv writes: "converged", "capped", "failed"; "none", "shifted_plan",
+// "safe_tracker", "cold_start".
+const char* ToString(NmpcStatus status);
+const char* ToString(NmpcFallback fallback);
+
 struct NmpcOutput {
   double road_wheel_cmd = 0.0;  // road-wheel angle after one interval, rad
   double accel_cmd = 0.0;       // acceleration request over the first interval, m/s^2

@@ -16,6 +16,7 @@ add_library(teleopsim_io STATIC
   csv_cursor.cpp
   human_input.cpp
   run_comparison.cpp
+  run_csv.cpp
   run_output.cpp
   scene_builder.cpp
   timeseries_reader.cpp

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/io/run_csv.h"
 #include "app/sim/closed_loop.h"
 
 namespace teleopsim::app {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/io/atomic_file.h"
+#include "app/io/run_csv.h"
 #include "app/io/version.h"
 
 namespace teleopsim::app {
@@ -91,12 +92,12 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
 void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
                        const RunResult& result, const Config& config) {
   WriteResolvedConfig(config, dir);
-  WriteFileAtomic(dir / "timeseries.csv", result.timeseries_csv);
+  WriteFileAtomic(dir / "timeseries.csv", FormatTimeseries(result.timeseries));
   WriteFileAtomic(dir / "regions.csv", output.regions_csv);
-  if (!result.nmpc_csv.empty())
-    WriteFileAtomic(dir / "nmpc.csv", result.nmpc_csv);
-  if (!result.human_input_csv.empty())
-    WriteFileAtomic(dir / "human_input.csv", result.human_input_csv);
+  if (!result.nmpc_solves.empty())
+    WriteFileAtomic(dir / "nmpc.csv", FormatNmpcLog(result.nmpc_solves));
+  if (!result.human_input.empty())
+    WriteFileAtomic(dir / "human_input.csv", FormatHumanInput(result.human_input));
   WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
   WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
 }

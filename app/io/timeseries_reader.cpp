@@ -14,6 +14,7 @@
 #include "app/config/config_keys.h"
 #include "app/config/vehicle_keys.h"
 #include "app/io/csv_cursor.h"
+#include "app/io/run_csv.h"
 #include "physics/units.h"
 
 namespace teleopsim::app {
@@ -42,27 +43,34 @@ enum Column {
   kXRef = kXPred + 3,
   kWind = kXRef + 3,
 };
-const std::vector<std::string_view> kColumns = {"t",
-                                                "region",
-                                                "x",
-                                                "y",
-                                                "yaw",
-                                                "v",
-                                                "steer_wheel_deg",
-                                                "road_wheel_deg",
-                                                "cte",
-                                                "tau1",
-                                                "tau2_age",
-                                                "x_del",
-                                                "y_del",
-                                                "yaw_del",
-                                                "x_pred",
-                                                "y_pred",
-                                                "yaw_pred",
-                                                "x_ref",
-                                                "y_ref",
-                                                "yaw_ref",
-                                                "wind_mps"};
+// the columns read, in the order of Column, by their names in the schema
+const std::vector<std::string_view> kColumns = [] {
+  using C = TimeseriesColumn;
+  std::vector<std::string_view> names;
+  for (C c : {C::kT,
+              C::kRegion,
+              C::kX,
+              C::kY,
+              C::kYaw,
+              C::kV,
+              C::kSteerWheelDeg,
+              C::kRoadWheelDeg,
+              C::kCte,
+              C::kTau1,
+              C::kTau2Age,
+              C::kXDel,
+              C::kYDel,
+              C::kYawDel,
+              C::kXPred,
+              C::kYPred,
+              C::kYawPred,
+              C::kXRef,
+              C::kYRef,
+              C::kYawRef,
+              C::kWindMps})
+    names.push_back(ColumnName(c));
+  return names;
+}();
 
 // a pose from three columns that are all empty (the mode has none) or all numbers
 std::optional<control::Pose2> OptionalPose(const CsvCursor& csv, const std::vector<CsvField>& row,

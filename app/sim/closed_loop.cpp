@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <stdexcept>
 
@@ -31,6 +30,7 @@ using control::Pose2;
 using control::StateFrame;
 using physics::VehicleState;
 using units::kDegPerRad;
+using Phase = RunTiming::Phase;
 using units::kMpsPerKmh;
 
 constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
@@ -118,9 +118,6 @@ class ClosedLoop {
     steps_per_second_ = std::lround(1.0 / settings_.dt);
     operator_rate_ = std::lround(settings_.operator_rate_hz);
     record_every_ = std::max<long>(1, std::lround(1.0 / (settings_.record_rate_hz * settings_.dt)));
-    csv_ = kTimeseriesHeader;
-    nmpc_csv_ = kNmpcHeader;
-    human_csv_ = kHumanInputHeader;
     wall_start_ = Clock::now();
   }
 
@@ -185,7 +182,7 @@ class ClosedLoop {
   FrameSample MakeSample(double t, const physics::TrackProjection& proj) const;
   void EmitFrames(const physics::TrackProjection& proj);
   // with --profile, adds the time since the previous lap to `phase`
-  void Lap(int phase);
+  void Lap(RunTiming::Phase phase);
   // returns false when the run is over
   bool CheckRegions(const physics::TrackProjection& proj, double t);
 
@@ -241,9 +238,9 @@ class ClosedLoop {
   Pose2 shown_;
   Pose2 predicted_;
   Pose2 reference_;  // the reference pose the vehicle tracks
-  std::string csv_;
-  std::string nmpc_csv_;
-  std::string human_csv_;
+  std::vector<TimeseriesSample> timeseries_;
+  std::vector<NmpcSolveRecord> nmpc_solves_;
+  std::vector<HumanInputSample> human_input_;
   std::vector<double> solve_ms_;
   RunTiming timing_;
 };
@@ -287,11 +284,8 @@ Command ClosedLoop::Operate(const StateFrame& frame, double t) {
   shown_ = frame.X_WV;
   Command command{t, 0.0, v_ref_, {}};
   const double steer = settings_.mode.human ? human_steer_(t) : 0.0;
-  if (settings_.mode.human) {
-    char row[64];
-    std::snprintf(row, sizeof row, "%.3f,%.17g\n", t, steer);
-    human_csv_ += row;
-  }
+  if (settings_.mode.human)
+    human_input_.push_back({.t = t, .steer = steer});
   if (srpt()) {
     // the round trip the operator knows: the constant uplink plus the frame's age
     const double tau = (settings_.mode.delayed ? smith_.params().tau1_s : 0.0) + tau2_age_;
@@ -341,25 +335,20 @@ physics::VehicleCommand ClosedLoop::ControlVehicle(const Command& command, doubl
 
 void ClosedLoop::RecordSolve(double t, const control::NmpcOutput& solve,
                              const control::NmpcMeasurement& measured) {
-  static constexpr const char* kStatus[] = {"converged", "capped", "failed"};
-  static constexpr const char* kFallback[] = {"none", "shifted_plan", "safe_tracker", "cold_start"};
   solve_ms_.push_back(solve.solve_ms);
   nmpc_path_ = solve.path;
   lateral_capacity_ = measured.lateral_capacity;
-  char head[224];
-  std::snprintf(head, sizeof head, "%.3f,%s,%d,%s,%.4f,%.5f,%.5f,%.5f,%.5f,%.4f,", t,
-                kStatus[static_cast<int>(solve.status)], solve.iterations,
-                kFallback[static_cast<int>(solve.fallback)], solve.solve_ms, solve.road_wheel_cmd,
-                solve.accel_cmd, measured.yaw_rate_offset, measured.lateral_velocity,
-                measured.lateral_capacity);
-  nmpc_csv_ += head;
-  // the predicted path as x:y pairs, one field
-  char pair[48];
-  for (std::size_t i = 0; i < solve.path.size(); ++i) {
-    std::snprintf(pair, sizeof pair, "%s%.3f:%.3f", i ? ";" : "", solve.path[i].x, solve.path[i].y);
-    nmpc_csv_ += pair;
-  }
-  nmpc_csv_ += '\n';
+  nmpc_solves_.push_back({.t = t,
+                          .status = solve.status,
+                          .iterations = solve.iterations,
+                          .fallback = solve.fallback,
+                          .solve_ms = solve.solve_ms,
+                          .road_wheel_cmd = solve.road_wheel_cmd,
+                          .accel_cmd = solve.accel_cmd,
+                          .yaw_rate_offset = measured.yaw_rate_offset,
+                          .lateral_velocity_offset = measured.lateral_velocity,
+                          .lateral_capacity = measured.lateral_capacity,
+                          .path = solve.path});
 }
 
 void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
@@ -367,23 +356,28 @@ void ClosedLoop::Record(double t, const physics::TrackProjection& proj) {
   const physics::CenterlinePoint c = track_.At(proj.s);
   // the wind across the road, positive toward the road's left
   const double wind = v.wind_W.dot(Eigen::Vector2d(-c.tangent_W.y(), c.tangent_W.x()));
-  char row[768];
-  int n = std::snprintf(row, sizeof row,
-                        "%.3f,%.4f,%s,%.5f,%.5f,%.5f,%.6f,%.6f,%.6f,%.5f,%.4f,%.5f,%.5f,%.6f,%.4f,"
-                        "%.4f,%.4f,",
-                        t, proj.s, track_.regions()[track_.RegionAt(proj.s)].name.c_str(),
-                        v.p_WB.x(), v.p_WB.y(), v.p_WB.z(), v.roll, v.pitch, v.yaw, v.v_B.x(),
-                        v.steer_wheel * kDegPerRad, v.road_wheel * kDegPerRad, proj.lateral_m,
-                        proj.heading_error, uplink_.current_transit(), tau2_transit_, tau2_age_);
-  auto pose = [&](bool has, const Pose2& p) {
-    n += has ? std::snprintf(row + n, sizeof row - n, "%.5f,%.5f,%.6f,", p.x, p.y, p.yaw)
-             : std::snprintf(row + n, sizeof row - n, ",,,");
-  };
-  pose(settings_.mode.delayed, shown_);
-  pose(settings_.mode.smith, predicted_);
-  pose(srpt(), reference_);
-  std::snprintf(row + n, sizeof row - n, "%.3f\n", wind);
-  csv_ += row;
+  TimeseriesSample row{.t = t,
+                       .s = proj.s,
+                       .region = track_.regions()[track_.RegionAt(proj.s)].name,
+                       .x = v.p_WB.x(),
+                       .y = v.p_WB.y(),
+                       .z = v.p_WB.z(),
+                       .roll = v.roll,
+                       .pitch = v.pitch,
+                       .yaw = v.yaw,
+                       .v = v.v_B.x(),
+                       .steer_wheel = v.steer_wheel,
+                       .road_wheel = v.road_wheel,
+                       .cte = proj.lateral_m,
+                       .heading_err = proj.heading_error,
+                       .tau1 = uplink_.current_transit(),
+                       .tau2_transit = tau2_transit_,
+                       .tau2_age = tau2_age_,
+                       .delayed = settings_.mode.delayed ? std::optional(shown_) : std::nullopt,
+                       .predicted = settings_.mode.smith ? std::optional(predicted_) : std::nullopt,
+                       .reference = srpt() ? std::optional(reference_) : std::nullopt,
+                       .wind_across = wind};
+  timeseries_.push_back(std::move(row));
 }
 
 physics::TrackProjection ClosedLoop::Project() const {
@@ -433,11 +427,12 @@ void ClosedLoop::EmitFrames(const physics::TrackProjection& proj) {
     ++next_extra_;
 }
 
-void ClosedLoop::Lap(int phase) {
+void ClosedLoop::Lap(RunTiming::Phase phase) {
   if (!profile_)
     return;
   const auto now = Clock::now();
-  timing_.phase_s[phase] += std::chrono::duration<double>(now - phase_start_).count();
+  timing_.phase_s[static_cast<std::size_t>(phase)] +=
+      std::chrono::duration<double>(now - phase_start_).count();
   phase_start_ = now;
 }
 
@@ -486,25 +481,25 @@ bool ClosedLoop::Step() {
     ++operator_tick_;
     // sense: the vehicle's 30 Hz state sampler
     downlink_.Send(Frame(), t);
-    Lap(0);
+    Lap(Phase::kSense);
     // downlink: the newest frame that has arrived
     const StateFrame& frame = ReceiveFrame(t);
-    Lap(1);
+    Lap(Phase::kDownlink);
     // operator: the driver model (or the person) on the pose it is shown
     const Command command = Operate(frame, t);
-    Lap(2);
+    Lap(Phase::kOperator);
     // uplink: the command leaves; it acts tau1 later
     SendCommand(command, t);
-    Lap(3);
+    Lap(Phase::kUplink);
   }
   // vehicle controller: the newest command that has arrived; the speed loop (modes 1-6) or
   // the NMPC at 50 Hz (SRPT)
   const physics::VehicleCommand vehicle_command =
       ControlVehicle(*uplink_.Receive(t + kArrivalSlack), t);
-  Lap(4);
+  Lap(Phase::kVehicleController);
   // plant: one 1 ms step of the car
   vehicle_.Step(vehicle_command);
-  Lap(5);
+  Lap(Phase::kPlant);
   // record: metrics every step, a timeseries row at 100 Hz, frames, the region and reset rules
   const VehicleState& after = vehicle_.state();
   const physics::TrackProjection proj = Project();
@@ -520,7 +515,7 @@ bool ClosedLoop::Step() {
     accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
     lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
   }
-  Lap(6);
+  Lap(Phase::kRecord);
   // every region driven (the last one possibly ending in a reset), or out of time
   finished_ = !more;
   done_ = !more || n_ >= steps_;
@@ -536,11 +531,10 @@ RunResult ClosedLoop::Finish() {
   result.lap = lap_.Finish("lap", resets_ > 0);
   result.resets = resets_;
   result.finished = finished_;
-  result.timeseries_csv = std::move(csv_);
-  if (settings_.mode.human)
-    result.human_input_csv = std::move(human_csv_);
+  result.timeseries = std::move(timeseries_);
+  result.human_input = std::move(human_input_);
   if (srpt_) {
-    result.nmpc_csv = std::move(nmpc_csv_);
+    result.nmpc_solves = std::move(nmpc_solves_);
     result.nmpc = srpt_->stats();
   }
   timing_.sim_s = vehicle_.state().t;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/sim/run_log.h"
 #include "app/sim/run_settings.h"
 #include "control/nmpc.h"
 #include "physics/track.h"
@@ -26,6 +27,8 @@ struct RegionMetrics {
 
 // Wall-clock figures of one run: kept apart from the results, which never depend on them.
 struct RunTiming {
+  // The phases of one plant step, in order (docs/design.md section 1.1).
+  enum class Phase { kSense, kDownlink, kOperator, kUplink, kVehicleController, kPlant, kRecord };
   static constexpr int kPhases = 7;
   static constexpr std::array<const char*, kPhases> kPhaseNames = {
       "sense", "downlink", "operator", "uplink", "vehicle_controller", "plant", "record"};
@@ -40,17 +43,12 @@ struct RunResult {
   RegionMetrics lap;                   // the whole run, region "lap"
   int resets = 0;
   bool finished = false;  // reached the end of the track (or end_s) within max_time_s
-  std::string timeseries_csv;
-  std::string nmpc_csv;         // SRPT: one row per solve, kNmpcHeader
-  std::string human_input_csv;  // human modes: kHumanInputHeader, one row per operator tick
-  control::NmpcStats nmpc;      // SRPT: solve and fallback counts
+  std::vector<TimeseriesSample> timeseries;   // at record_rate_hz
+  std::vector<NmpcSolveRecord> nmpc_solves;   // SRPT: every solve
+  std::vector<HumanInputSample> human_input;  // human modes: every operator tick
+  control::NmpcStats nmpc;                    // SRPT: solve and fallback counts
   RunTiming timing;
 };
-
-// nmpc.csv: per solve, then the predicted path as x:y pairs separated by ';'.
-inline constexpr const char* kNmpcHeader =
-    "t,status,iters,fallback,solve_ms,road_wheel_cmd,accel_cmd,yaw_rate_offset,"
-    "lateral_velocity_offset,lateral_capacity,path\n";
 
 // What a video frame shows of the loop at one instant (app/scene_builder turns it into a
 // render::FrameScene); the same struct is read back from a run's timeseries.csv to re-render.
@@ -85,15 +83,9 @@ inline bool FrameDue(double t_frame, double t) {
   return t + 1e-9 >= t_frame;
 }
 
-// The timeseries columns of docs/design.md section 8.4, in order.
-extern const char* const kTimeseriesHeader;
-
 // The person's steering value in the human modes, in [-1, 1], asked at every operator tick
 // (30 Hz) with the tick's time in s: the GUI's keyboard or gamepad, or a recorded input.
 using HumanSteer = std::function<double(double t)>;
-
-// human_input.csv: the person's steering value at every operator tick of a human mode.
-inline constexpr const char* kHumanInputHeader = "t,steer\n";
 
 // One closed-loop run of the settings' mode over the track (docs/design.md sections 1 and 8):
 // the multi-rate loop over the 1 ms plant step, advanced a step at a time (the GUI) or to the end

@@ -22,7 +22,7 @@ struct ManeuverSettings {
 };
 
 struct ManeuverOutput {
-  std::string timeseries_csv;      // 100 Hz; the columns of kTimeseriesHeader, then `case`
+  std::string timeseries_csv;      // 100 Hz, its own columns (maneuver.cpp kHeader), then `case`
   nlohmann::ordered_json summary;  // the maneuver's figures
 };
 

@@ -7,6 +7,7 @@ teleopsim_add_test(app_test
   config/config_test.cpp
   config/data_dir_test.cpp
   config/vehicle_keys_test.cpp
+  io/run_csv_test.cpp
   sim/closed_loop_test.cpp
   sim/human_mode_test.cpp
   sim/maneuver_test.cpp

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,22 @@
 namespace {
 
 using namespace teleopsim::testing_cli;
+
+TEST(TrackCommand, AnExplicitSetWinsOverTheTrackFlag) {
+  // command flags go before the user's --set (config_options.h), for --track as for every flag
+  const fs::path out = FreshDir("set_wins");
+  const fs::path figure8 = kAssets / "tracks/figure8.toml";
+  const RunResult r =
+      RunTeleopsim("track --track " + (kAssets / "tracks/paper.toml").string() +
+                   " --set track.file=" + figure8.string() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(Slurp(out / "config.resolved.toml").find(figure8.string()), std::string::npos);
+  EXPECT_NE(r.output.find("track 'figure8'"), std::string::npos) << r.output;
+  // not the paper track's 438 m
+  EXPECT_GT(
+      std::abs(nlohmann::json::parse(Slurp(out / "track.json"))["length_m"].get<double>() - 438.0),
+      10.0);
+}
 
 TEST(TrackCommand, WritesTheReportAndARerunnableConfig) {
   const fs::path out = FreshDir("report");

@@ -12,6 +12,7 @@
 #include "app/config/run_setup.h"
 #include "app/config/vehicle_keys.h"
 #include "app/io/csv_cursor.h"
+#include "app/io/run_csv.h"
 #include "physics/units.h"
 #include "tests/temp_dir_test.h"
 
@@ -88,7 +89,7 @@ TEST_F(GuiAppTest, ALiveRunIsTheBatchRunAndIsSavedWhenItEnds) {
   const Config config = ResolveWithVehicle(BuildSchema(), dir / "config.resolved.toml", {});
   const RunSetup setup = PrepareRun(config);
   const RunResult batch = RunClosedLoop(setup.track, setup.vehicle, setup.settings, false);
-  EXPECT_EQ(ReadText(dir / "timeseries.csv"), batch.timeseries_csv);
+  EXPECT_EQ(ReadText(dir / "timeseries.csv"), FormatTimeseries(batch.timeseries));
 }
 
 TEST_F(GuiAppTest, PauseStepAndRateControlTheSimulatedTime) {

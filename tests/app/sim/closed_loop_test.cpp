@@ -10,6 +10,7 @@
 #include "app/config/config_keys.h"
 #include "app/config/run_keys.h"
 #include "app/config/vehicle_keys.h"
+#include "app/io/run_csv.h"
 #include "app/io/timeseries_reader.h"
 #include "physics/units.h"
 
@@ -18,22 +19,6 @@ namespace {
 
 const std::filesystem::path kData = TELEOPSIM_TEST_DATA_DIR;
 
-// the cells of every row after the header
-std::vector<std::vector<std::string>> Rows(const std::string& csv) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream lines(csv);
-  std::string line;
-  std::getline(lines, line);
-  while (std::getline(lines, line)) {
-    std::vector<std::string>& cells = rows.emplace_back();
-    std::stringstream cs(line);
-    for (std::string cell; std::getline(cs, cell, ',');)
-      cells.push_back(cell);
-    if (!line.empty() && line.back() == ',')
-      cells.emplace_back();
-  }
-  return rows;
-}
 constexpr double kIce = 0.08;  // half the friction the curve of A needs at 20 km/h
 
 struct Fixture {
@@ -74,26 +59,23 @@ TEST(ClosedLoop, SameSeedIsBitIdenticalOtherSeedChangesTheDelays) {
       RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 7), false);
   const RunResult c =
       RunClosedLoop(f.track, f.vehicle, f.Settings("smith-lookahead", 22, 8), false);
-  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
+  EXPECT_EQ(FormatTimeseries(a.timeseries), FormatTimeseries(b.timeseries));
   EXPECT_EQ(a.lap.rms_cte_m, b.lap.rms_cte_m);
-  EXPECT_NE(a.timeseries_csv, c.timeseries_csv);
+  EXPECT_NE(FormatTimeseries(a.timeseries), FormatTimeseries(c.timeseries));
 }
 
 TEST(ClosedLoop, NoDelayModesSeeNoDelay) {
   const Fixture f;
   const RunResult r =
       RunClosedLoop(f.track, f.vehicle, f.Settings("nodelay-stanley", 20, 1), false);
-  // the tau columns (15-17) are zero in every row
-  int checked = 0;
-  for (const auto& cells : Rows(r.timeseries_csv)) {
-    ASSERT_GE(cells.size(), 17u);
-    EXPECT_DOUBLE_EQ(std::stod(cells[14]), 0.0);
-    EXPECT_DOUBLE_EQ(std::stod(cells[15]), 0.0);
-    EXPECT_DOUBLE_EQ(std::stod(cells[16]), 0.0);
-    EXPECT_TRUE(cells[17].empty()) << "no delayed pose in a no-delay mode";
-    ++checked;
+  // tau1 and tau2 are zero in every row, and no delayed pose is logged
+  for (const TimeseriesSample& row : r.timeseries) {
+    EXPECT_EQ(row.tau1, 0.0);
+    EXPECT_EQ(row.tau2_transit, 0.0);
+    EXPECT_EQ(row.tau2_age, 0.0);
+    EXPECT_FALSE(row.delayed) << "no delayed pose in a no-delay mode";
   }
-  EXPECT_GT(checked, 100);
+  EXPECT_GT(r.timeseries.size(), 100u);
 }
 
 TEST(ClosedLoop, DelayModesLogTransitAndAge) {
@@ -101,11 +83,10 @@ TEST(ClosedLoop, DelayModesLogTransitAndAge) {
   const RunResult r =
       RunClosedLoop(f.track, f.vehicle, f.Settings("delay-lookahead", 20, 3), false);
   double min_transit = 1.0, max_transit = 0.0, max_age = 0.0;
-  const auto rows = Rows(r.timeseries_csv);
-  for (std::size_t i = 50; i < rows.size(); ++i) {  // past the primed start
-    const auto& cells = rows[i];
-    EXPECT_NEAR(std::stod(cells[14]), 0.060, 1e-9) << "uplink tau1";
-    const double transit = std::stod(cells[15]), age = std::stod(cells[16]);
+  for (std::size_t i = 50; i < r.timeseries.size(); ++i) {  // past the primed start
+    const TimeseriesSample& row = r.timeseries[i];
+    EXPECT_NEAR(row.tau1, 0.060, 1e-9) << "uplink tau1";
+    const double transit = row.tau2_transit, age = row.tau2_age;
     min_transit = std::min(min_transit, transit);
     max_transit = std::max(max_transit, transit);
     max_age = std::max(max_age, age);
@@ -143,26 +124,19 @@ TEST(ClosedLoop, SrptWritesItsSolvesAndIsReproducibleApartFromSolveTimes) {
   const RunResult b = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
   EXPECT_TRUE(a.finished);
   EXPECT_EQ(a.resets, 0);
-  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
-  // nmpc.csv: identical but for the wall-clock solve_ms column (5th)
-  auto without_solve_ms = [](const std::string& csv) {
-    std::string out;
-    for (const auto& cells : Rows(csv)) {
-      for (std::size_t i = 0; i < cells.size(); ++i) {
-        if (i != 4)
-          out += cells[i] + ",";
-      }
-      out += "\n";
-    }
-    return out;
+  EXPECT_EQ(FormatTimeseries(a.timeseries), FormatTimeseries(b.timeseries));
+  // nmpc.csv: identical but for the wall-clock solve_ms
+  auto without_solve_ms = [](std::vector<NmpcSolveRecord> solves) {
+    for (NmpcSolveRecord& solve : solves)
+      solve.solve_ms = 0.0;
+    return FormatNmpcLog(solves);
   };
-  EXPECT_EQ(without_solve_ms(a.nmpc_csv), without_solve_ms(b.nmpc_csv));
+  EXPECT_EQ(without_solve_ms(a.nmpc_solves), without_solve_ms(b.nmpc_solves));
   // 50 Hz solves over the run, with the reference pose logged in the timeseries
   EXPECT_NEAR(static_cast<double>(a.nmpc.solves), a.timing.sim_s * 50.0, 2.0);
   EXPECT_EQ(a.nmpc.failed, 0);
-  const auto rows = Rows(a.timeseries_csv);
-  EXPECT_FALSE(rows.back()[23].empty()) << "x_ref";
-  EXPECT_FALSE(rows.back()[17].empty()) << "x_del in a delay mode";
+  EXPECT_TRUE(a.timeseries.back().reference) << "the reference pose";
+  EXPECT_TRUE(a.timeseries.back().delayed) << "the delayed pose in a delay mode";
 }
 
 TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
@@ -177,7 +151,9 @@ TEST(ClosedLoop, AForcedSolverFailureFallsBackAndTheCarFinishes) {
   EXPECT_GT(r.nmpc.safe_tracker, 0);
   EXPECT_GT(r.nmpc.cold_starts, 0);
   EXPECT_EQ(r.resets, 0);
-  EXPECT_NE(r.nmpc_csv.find("safe_tracker"), std::string::npos);
+  EXPECT_TRUE(std::any_of(r.nmpc_solves.begin(), r.nmpc_solves.end(), [](const auto& solve) {
+    return solve.fallback == control::NmpcFallback::kSafeTracker;
+  }));
 }
 
 TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
@@ -204,9 +180,10 @@ struct GripRange {
   double min = 1e9;
   double max = -1e9;
 };
-GripRange CapacityRange(const std::string& nmpc_csv, double t0, double t1) {
+GripRange CapacityRange(const std::vector<NmpcSolveRecord>& solves, double t0, double t1) {
   GripRange range;
-  for (const NmpcSolve& solve : ParseNmpc(nmpc_csv, "nmpc.csv")) {
+  // through the file's text and its reader, as a re-render sees it
+  for (const NmpcSolve& solve : ParseNmpc(FormatNmpcLog(solves), "nmpc.csv")) {
     if (solve.t < t0 || solve.t > t1)
       continue;
     range.min = std::min(range.min, solve.lateral_capacity.value());
@@ -227,9 +204,9 @@ TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
     EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / units::kKmhPerMps) << mode;
     // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
     // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
-    const GripRange a = CapacityRange(r.nmpc_csv, 0.0, r.regions[0].time_s);
+    const GripRange a = CapacityRange(r.nmpc_solves, 0.0, r.regions[0].time_s);
     EXPECT_EQ(a.min, a.max) << mode;
-    const GripRange lap = CapacityRange(r.nmpc_csv, 0.0, 1e9);
+    const GripRange lap = CapacityRange(r.nmpc_solves, 0.0, 1e9);
     EXPECT_EQ(a.max, lap.max) << mode;
     EXPECT_LT(lap.min, 3.5) << mode;
     EXPECT_GT(lap.min, 1.5) << mode;

@@ -5,12 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "app/sim/closed_loop.h"
 #include "app/config/config_keys.h"
-#include "app/io/human_input.h"
 #include "app/config/run_keys.h"
-#include "app/io/timeseries_reader.h"
 #include "app/config/vehicle_keys.h"
+#include "app/io/human_input.h"
+#include "app/io/run_csv.h"
+#include "app/io/timeseries_reader.h"
+#include "app/sim/closed_loop.h"
 #include "tests/app/run_cli.h"
 
 namespace teleopsim::app {
@@ -64,11 +65,12 @@ TEST(HumanModes, AScriptedPersonDrivesEveryHumanModeAndTheInputIsLogged) {
     EXPECT_EQ(r.resets, 0) << mode;
     EXPECT_LT(r.lap.max_cte_m, 1.5) << mode;
     // one row per 30 Hz operator tick
-    const RecordedHumanInput input = RecordedHumanInput::Parse(r.human_input_csv, mode);
+    const RecordedHumanInput input =
+        RecordedHumanInput::Parse(FormatHumanInput(r.human_input), mode);
     EXPECT_NEAR(static_cast<double>(input.size()), 30.0 * r.timing.sim_s, 2.0) << mode;
-    EXPECT_EQ(r.nmpc_csv.empty(), std::string(mode) != "human-srpt") << mode;
+    EXPECT_EQ(r.nmpc_solves.empty(), std::string(mode) != "human-srpt") << mode;
     // human-smith shows the person the Smith-predicted pose too, and logs it
-    const std::vector<TimeseriesRow> rows = ParseTimeseries(r.timeseries_csv, mode);
+    const std::vector<TimeseriesRow> rows = ParseTimeseries(FormatTimeseries(r.timeseries), mode);
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows.back().predicted.has_value(), std::string(mode) == "human-smith") << mode;
   }
@@ -83,11 +85,12 @@ TEST(HumanModes, TheRecordedInputReplaysTheRunExactly) {
   while (live.Step()) {
   }
   const RunResult a = live.Finish();
-  const RecordedHumanInput input = RecordedHumanInput::Parse(a.human_input_csv, "live");
+  const RecordedHumanInput input =
+      RecordedHumanInput::Parse(FormatHumanInput(a.human_input), "live");
   const RunResult b =
       RunClosedLoop(f.track, f.vehicle, f.Settings("human-srpt"), false, {}, input.AsSteer());
-  EXPECT_EQ(a.timeseries_csv, b.timeseries_csv);
-  EXPECT_EQ(a.human_input_csv, b.human_input_csv);
+  EXPECT_EQ(FormatTimeseries(a.timeseries), FormatTimeseries(b.timeseries));
+  EXPECT_EQ(FormatHumanInput(a.human_input), FormatHumanInput(b.human_input));
 }
 
 TEST(HumanModes, AHumanModeWithoutAPersonIsAnError) {
