@@ -7,6 +7,7 @@ add_library(teleopsim_control STATIC
   human_operator.cpp
   kinematic_model.cpp
   nmpc.cpp
+  nmpc_derivatives.cpp
   nmpc_problem.cpp
   reference_pose_decider.cpp
   smith_predictor.cpp

@@ -34,7 +34,7 @@ struct DisturbanceEstimatorParams {
   double capacity_recover_time_s = 3.0;  // ~20 m at 26 km/h, longer than a low-mu turn's exit
   // The car's linear understeer at the road wheel: the steady-circle figure of docs/design.md
   // section 4.7 (2.5 deg/g; `teleopsim maneuver steady-circle` measures the sedan at 2.49). The
-  // default is also the step steer's nominal gradient (app/maneuver.cpp).
+  // step steer (app/sim/maneuver.cpp) reads the default as its nominal gradient.
   double understeer_deg_per_g = 2.5;
   double min_demand_mps2 = 1.0;  // below it the capacity is not observed
   // Achieving this share of the demand is still the linear range (understeer and compliance

@@ -3,6 +3,8 @@
 #include <IpIpoptApplication.hpp>
 #include <IpUtils.hpp>
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -23,16 +25,19 @@ constexpr double kColdMuInit = 0.1;  // Ipopt's default
 constexpr double kSafeSpeedGain = 1.0;
 
 void SetOption(Ipopt::OptionsList& options, const std::string& name, const std::string& value) {
+  CheckIpoptOption(name);
   if (!options.SetStringValue(name, value)) {
     throw std::logic_error("Ipopt rejected option " + name + " = " + value);
   }
 }
 void SetOption(Ipopt::OptionsList& options, const std::string& name, double value) {
+  CheckIpoptOption(name);
   if (!options.SetNumericValue(name, value)) {
     throw std::logic_error("Ipopt rejected option " + name);
   }
 }
 void SetOption(Ipopt::OptionsList& options, const std::string& name, int value) {
+  CheckIpoptOption(name);
   if (!options.SetIntegerValue(name, value)) {
     throw std::logic_error("Ipopt rejected option " + name);
   }
@@ -386,14 +391,31 @@ const NmpcParams& Nmpc::params() const {
   return impl_->params;
 }
 
+void CheckIpoptOption(std::string_view name) {
+  // the options that read CpuTime, which the stub below makes 0 (timing_statistics: Ipopt 3.14)
+  constexpr std::array<std::string_view, 3> kCpuTimed = {"max_cpu_time", "print_timing_statistics",
+                                                         "timing_statistics"};
+  std::string lower(name);  // Ipopt matches option names in any case
+  std::ranges::transform(lower, lower.begin(),
+                         [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (std::ranges::find(kCpuTimed, lower) != kCpuTimed.end()) {
+    throw std::invalid_argument(
+        "Ipopt option " + std::string(name) +
+        " needs Ipopt's CPU time, which control/nmpc.cpp replaces by a stub reading 0 "
+        "(docs/design.md section 12), so it would never act; bound a solve's time with "
+        "nmpc.realtime_deadline_ms (a wall-clock deadline) instead");
+  }
+}
+
 }  // namespace teleopsim::control
 
 // Ipopt 3.11 times every task of every solve with CpuTime and SysTime, each a getrusage system
 // call: ~117 calls, ~0.2 ms of a 1.45 ms warm solve on this VM (its option timing_statistics
-// came with 3.14). Nothing reads those figures (print_level 0, no max_cpu_time: the realtime
-// budget is wall-clock, in NmpcProblem::intermediate_callback), so these definitions, which the
-// dynamic linker binds in place of libipopt's own (the library calls them through its PLT),
-// return 0 instead; WallclockTime stays Ipopt's. tests/control/nmpc_test.cpp checks the binding.
+// came with 3.14). Nothing reads those figures (print_level 0; the realtime budget is
+// wall-clock, in NmpcProblem::intermediate_callback; CheckIpoptOption refuses the options that
+// would read them), so these definitions, which the dynamic linker binds in place of libipopt's
+// own (the library calls them through its PLT), return 0 instead; WallclockTime stays Ipopt's.
+// tests/control/nmpc_test.cpp checks the binding.
 namespace Ipopt {
 Number CpuTime() {
   return 0.0;

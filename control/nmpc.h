@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "control/messages.h"
@@ -11,10 +12,11 @@ namespace teleopsim::control {
 
 // On-board NMPC of SRPT (paper section II-C, docs/design.md section 7). Scaling: each weight is
 // 1 / (the error one unit of cost stands for)^2, the stage terms integrated over the 1 s horizon,
-// so a 0.1 m lateral or 0.1 rad heading miss (cost 1) outweighs holding 0.3 rad/s of steering rate
-// for the whole horizon (cost 0.9). The longitudinal weight is low because a delayed reference lies
-// V * tau beyond the horizon's reach; it still pulls the car forward, and speed slows only where
-// the lateral and heading terms gain by it.
+// so with the defaults a unit of cost is a terminal lateral or heading miss of 0.18 m or 0.18 rad
+// (w_lat = w_yaw = 30), or 0.32 rad/s of steering rate held for the whole horizon (w_steer_rate
+// 10): a 0.1 m or 0.1 rad miss costs 0.3, a third of holding 0.3 rad/s (0.9). The longitudinal
+// weight is low because a delayed reference lies V * tau beyond the horizon's reach; it still pulls
+// the car forward, and speed slows only where the lateral and heading terms gain by it.
 struct NmpcParams {
   // Horizon and prediction model (kinematic single track at the CG, see nmpc_problem.h).
   int intervals = 50;         // N shooting intervals; Solve is called once per interval
@@ -29,7 +31,7 @@ struct NmpcParams {
   double max_decel_mps2 = 6.0;  // positive, m/s^2
   // Cost weights.
   double w_lon = 1.0;  // terminal longitudinal error, 1/m^2
-  // w_lat and w_yaw: fixed by `teleopsim tune --driver srpt` (region A, no delay; README)
+  // w_lat and w_yaw: fixed by `teleopsim tune --driver srpt` (docs/design.md section 7.9)
   double w_lat = 30.0;         // terminal lateral error, 1/m^2
   double w_yaw = 30.0;         // terminal heading error, 1/rad^2 (as 2 (1 - cos), ~ error^2)
   double w_steer_rate = 10.0;  // steering rate, 1/((rad/s)^2 s)
@@ -86,7 +88,7 @@ struct NmpcReference {
 
 enum class NmpcStatus {
   kConverged,  // Solve_Succeeded or Solved_To_Acceptable_Level
-  kCapped,     // iteration cap (or realtime deadline) reached: the iterate is used
+  kCapped,     // stopped by the budget (cap, step tolerance, deadline): the iterate is used
   kFailed,     // anything else: a fallback produced the command
 };
 
@@ -121,6 +123,12 @@ struct NmpcStats {
   int max_iterations_seen = 0;
 };
 
+// Where Nmpc::ProbeConverged stops a warm solve.
+enum class ProbeStop {
+  kIpoptTolerance,  // converged (or the probe's cap)
+  kStepRules,       // as the controller's budgeted solves: step_tol, near_limit_step_tol
+};
+
 // The controller block: solver wrapper, warm start, status, fallback chain and statistics.
 // | rate   | once per interval, 50 Hz (horizon_s / intervals)                                  |
 // | input  | NmpcMeasurement (state and disturbance estimates), NmpcReference (newest)         |
@@ -133,19 +141,14 @@ struct NmpcStats {
 // moved by whole turns to the measurement's wrapping; mu_init warm_mu_init, pushes warm_start_push.
 // Cold start: the measurement rolled out with zero inputs, Ipopt's own multipliers and mu_init.
 // Fallback on a failed solve: the last good plan shifted by the elapsed intervals; at the
-// max_consecutive_failures-th failure in a row (or with no plan) the safe tracker, pure pursuit
-// to the newest reference point with a gentle change to a safe speed, after which the next solve
-// restarts cold (and a failed cold restart falls back to the safe tracker again).
+// max_consecutive_failures-th failure in a row (or with no plan, or one a horizon old) the safe
+// tracker, pure pursuit to the newest reference point with a gentle change to a safe speed, after
+// which the next solve restarts cold (and a failed cold restart falls back to it again).
 // The commands are the first interval of the plan in use applied to the measured state, so they
 // respect the rate and input bounds exactly even for a capped iterate whose gaps are still open.
 // Results depend only on the inputs' sequence, except in realtime mode (realtime_deadline_ms > 0).
-// Ipopt and MUMPS are not thread-safe: use one controller per thread at most (sweeps: processes).
-// Where Nmpc::ProbeConverged stops a warm solve.
-enum class ProbeStop {
-  kIpoptTolerance,  // converged (or the probe's cap)
-  kStepRules,       // as the controller's budgeted solves: step_tol, near_limit_step_tol
-};
-
+// Ipopt and MUMPS are not thread-safe: drive all controllers of a process from one thread (sweeps
+// run processes).
 class Nmpc {
  public:
   explicit Nmpc(const NmpcParams& params);
@@ -178,5 +181,11 @@ class Nmpc {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// Throws std::invalid_argument for an Ipopt option that needs Ipopt's CPU timing (max_cpu_time,
+// print_timing_statistics, timing_statistics; any case, as Ipopt matches names): control/nmpc.cpp
+// replaces that timing by a stub reading 0 (docs/design.md section 12), so such an option would
+// never act. Every option the controller sets passes through it.
+void CheckIpoptOption(std::string_view name);
 
 }  // namespace teleopsim::control

@@ -47,15 +47,16 @@ struct NmpcIterate {
 //   compares the CG's course (the model's direction of travel) with the reference heading, which
 //   is a path tangent: comparing the yaw would pay for the kinematic slip (8 deg on R 10 m) and
 //   push a cornering car ~0.4 m outward.
-// Derivatives: the increment F - x depends nonlinearly only on z = (yaw, v, delta, delta_rate, a)
-// of its interval (contiguous in w), and on the yaw only through a rotation of the increment in
-// the frame of that yaw, a function of the other four. That local increment's Jacobian comes from
-// fixed-size Eigen forward AutoDiff, its Hessians from a second-order forward mode (exact to
-// rounding), both rotated into the 3 x 5 Jacobian and the 5 x 5 Hessian of the multiplier-weighted
-// increment; the cost's derivatives are in closed form. Evaluations are cached per point (Ipopt's
-// new_x): eval_g already computes the increments with their Jacobians, since Ipopt asks for the
-// Jacobian at every point whose constraints it keeps (the start and each accepted trial point), so
-// eval_g and eval_jac_g at one point share one AutoDiff pass.
+// Derivatives (nmpc_derivatives.cpp): the increment F - x depends nonlinearly only on
+// z = (yaw, v, delta, delta_rate, a) of its interval (contiguous in w), and on the yaw only
+// through a rotation of the increment in the frame of that yaw, a function of the other four.
+// That local increment's Jacobian comes from fixed-size Eigen forward AutoDiff, its Hessians from
+// a second-order forward mode (exact to rounding), both rotated into the 3 x 5 Jacobian and the
+// 5 x 5 Hessian of the multiplier-weighted increment; the cost's derivatives are in closed form.
+// Evaluations are cached per point (Ipopt's new_x): eval_g already computes the increments with
+// their Jacobians, since Ipopt asks for the Jacobian at every point whose constraints it keeps
+// (the start and each accepted trial point), so eval_g and eval_jac_g at one point share one
+// AutoDiff pass.
 class NmpcProblem final : public Ipopt::TNLP {
  public:
   static constexpr int kStates = 5;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstddef>
 
-// Exact second derivatives of the NMPC's shooting increments (control/nmpc_problem.cpp): one
-// forward pass in a value type that carries a gradient and a Hessian.
+// Exact second derivatives of the NMPC's shooting increments (control/nmpc_derivatives.cpp):
+// one forward pass in a value type that carries a gradient and a Hessian.
 namespace teleopsim::control::nmpc_ad {
 
 // The increment depends on the interval's initial yaw only through a rotation (every RK4 stage's

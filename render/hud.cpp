@@ -12,14 +12,14 @@
 namespace teleopsim::render {
 namespace {
 
-constexpr float kBaseFontPx = 13.0F;  // ProggyClean's design size
+constexpr float kBaseFont_px = 13.0F;  // ProggyClean's design size
 constexpr double kKmhPerMps = 3.6;
-constexpr float kItemGapEm = 1.2F;     // gap between telemetry items, in text heights
-constexpr float kPlotHeightEm = 3.5F;  // strip plot, in text heights
-constexpr float kPlotWidthEm = 24.0F;  // widest strip plot, in text heights
+constexpr float kItemGap_em = 1.2F;     // gap between telemetry items, in text heights
+constexpr float kPlotHeight_em = 3.5F;  // strip plot, in text heights
+constexpr float kPlotWidth_em = 24.0F;  // widest strip plot, in text heights
 constexpr float kPlotMaxWidthFraction = 0.45F;
-constexpr float kSwatchWidthEm = 1.6F;
-constexpr float kMinCteRangeM = 0.5F;  // strip plot shows at least +-0.5 m
+constexpr float kSwatchWidth_em = 1.6F;
+constexpr float kMinCteRange_m = 0.5F;  // strip plot shows at least +-0.5 m
 constexpr ImGuiWindowFlags kFixedWindow =
     ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove |
@@ -78,7 +78,7 @@ void TelemetryBar(const FrameScene& frame) {
   }
   const ImGuiStyle& style = ImGui::GetStyle();
   const float display_w = ImGui::GetIO().DisplaySize.x;
-  const float gap = kItemGapEm * ImGui::GetFontSize();
+  const float gap = kItemGap_em * ImGui::GetFontSize();
   const float avail = display_w - 2.0F * style.WindowPadding.x;
   // lay out once to know the height: a new line whenever the next item does not fit
   std::vector<char> new_line(items.size(), 0);
@@ -115,17 +115,17 @@ void CtePlot(const HudValues& h) {
   const ImGuiStyle& style = ImGui::GetStyle();
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float em = ImGui::GetFontSize();
-  const float plot_w = std::min(kPlotWidthEm * em, kPlotMaxWidthFraction * display.x);
-  const float plot_h = kPlotHeightEm * em;
+  const float plot_w = std::min(kPlotWidth_em * em, kPlotMaxWidthFraction * display.x);
+  const float plot_h = kPlotHeight_em * em;
   const ImVec2 size{plot_w + 2.0F * style.WindowPadding.x,
                     plot_h + ImGui::GetTextLineHeightWithSpacing() + 2.0F * style.WindowPadding.y};
   PlaceWindow({0.0F, display.y - size.y}, size);
   ImGui::Begin("##cte_plot", nullptr, kFixedWindow);
-  float range = kMinCteRangeM;
+  float range = kMinCteRange_m;
   for (const float e : h.cte_history_m) {
     range = std::max(range, std::abs(e));
   }
-  range = std::ceil(range / kMinCteRangeM) * kMinCteRangeM;
+  range = std::ceil(range / kMinCteRange_m) * kMinCteRange_m;
   ImGui::TextColored(kLabelColor, "cte %.0f s, +-%.1f m", h.cte_history_span_s,
                      static_cast<double>(range));
   const int count = static_cast<int>(h.cte_history_m.size());
@@ -165,7 +165,7 @@ void Legend(const FrameScene& frame) {
   const ImGuiStyle& style = ImGui::GetStyle();
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   const float em = ImGui::GetFontSize();
-  const float swatch_w = kSwatchWidthEm * em;
+  const float swatch_w = kSwatchWidth_em * em;
   float text_w = 0.0F;
   for (const auto& e : entries) {
     text_w = std::max(text_w, ImGui::CalcTextSize(e.first).x);
@@ -190,7 +190,7 @@ void Legend(const FrameScene& frame) {
 }  // namespace
 
 float AutoHudFontPx(int framebuffer_height) {
-  return kBaseFontPx * std::max(1.0F, std::round(static_cast<float>(framebuffer_height) / 720.0F));
+  return kBaseFont_px * std::max(1.0F, std::round(static_cast<float>(framebuffer_height) / 720.0F));
 }
 
 HudFonts AddHudFonts(ImFontAtlas* atlas, float text_px) {
@@ -214,7 +214,7 @@ void ApplyHudStyle(ImGuiStyle* style, float text_px) {
   style->Colors[ImGuiCol_WindowBg] = {0.05F, 0.06F, 0.08F, 0.62F};
   style->Colors[ImGuiCol_FrameBg] = {0.0F, 0.0F, 0.0F, 0.35F};
   style->Colors[ImGuiCol_PlotLines] = {1.0F, 0.55F, 0.2F, 1.0F};
-  style->ScaleAllSizes(text_px / kBaseFontPx);
+  style->ScaleAllSizes(text_px / kBaseFont_px);
 }
 
 void BuildHud(const FrameScene& frame, const HudConfig& config, const HudFonts& fonts) {

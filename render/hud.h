@@ -18,7 +18,7 @@ struct HudConfig {
   bool show_panel = true;          // telemetry panel and cross-track-error strip plot
   bool show_legend = true;         // overlay colour legend
   bool show_region_labels = true;  // region letters on the track
-  double font_px = 0.0;            // text height, px; 0: 13 px per 720 px of framebuffer height
+  double font_px = 0.0;            // text height, px; 0: 13 px x round(height / 720), at least 13
 };
 
 struct HudFonts {

@@ -7,8 +7,8 @@
 namespace teleopsim::render {
 namespace {
 
-constexpr double kMiterLimit = 2.0;   // longest mitre, in half widths, before a join is clipped
-constexpr double kSamePointM = 1e-9;  // m
+constexpr double kMiterLimit = 2.0;  // longest mitre, in half widths, before a join is clipped
+constexpr double kSamePoint_m = 1e-9;
 // unit vector toward the sun: from the south-west, high, so no two box faces shade the same
 constexpr Vec3 kSun{-0.36, -0.48, 0.80};
 
@@ -52,7 +52,7 @@ std::vector<P2> WithoutDuplicates(const std::vector<Point2>& points) {
   std::vector<P2> out;
   out.reserve(points.size());
   for (const Point2& p : points) {
-    if (out.empty() || Norm(ToP2(p) - out.back()) > kSamePointM) {
+    if (out.empty() || Norm(ToP2(p) - out.back()) > kSamePoint_m) {
       out.push_back(ToP2(p));
     }
   }
@@ -94,7 +94,7 @@ void MeshBuilder::Quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 void MeshBuilder::Segment(const Point2& a, const Point2& b, double width_m, double z, Rgba color) {
   const P2 pa = ToP2(a);
   const P2 pb = ToP2(b);
-  if (Norm(pb - pa) <= kSamePointM) {
+  if (Norm(pb - pa) <= kSamePoint_m) {
     return;
   }
   const P2 n = Perp(Unit(pb - pa)) * (width_m / 2.0);
@@ -110,7 +110,7 @@ void MeshBuilder::Polyline(const std::vector<Point2>& points, double width_m, do
     return;
   }
   // a loop whose ends meet is joined at its ends too
-  const bool closed = n > 2 && Norm(p[0] - p[n - 1]) <= kSamePointM;
+  const bool closed = n > 2 && Norm(p[0] - p[n - 1]) <= kSamePoint_m;
   const double half = width_m / 2.0;
   std::vector<P2> left(n);
   std::vector<P2> right(n);
@@ -224,7 +224,7 @@ void MeshBuilder::Arrow(const Point2& tail, const Point2& vec, double width_m, d
                         Rgba color) {
   const P2 v = ToP2(vec);
   const double len = Norm(v);
-  if (len <= kSamePointM) {
+  if (len <= kSamePoint_m) {
     return;
   }
   const P2 d = v * (1.0 / len);

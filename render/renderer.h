@@ -14,7 +14,7 @@ namespace teleopsim::render {
 struct RenderConfig {
   int width = 1280;      // framebuffer width, px (even for video)
   int height = 720;      // framebuffer height, px (even for video)
-  int msaa_samples = 0;  // multisample anti-aliasing samples; 0 or 1 off (tests), 4 for video
+  int msaa_samples = 0;  // anti-aliasing samples: 0 or 1 off (video, tests), 4 in the GUI
   CameraMode camera = CameraMode::kChase;  // camera of Render(frame)
   CameraConfig cameras;
   SceneStyle style;

@@ -7,15 +7,15 @@ namespace teleopsim::render {
 namespace {
 
 // car body proportions (typical hatchback): the solid is a sketch, only its footprint is data
-constexpr double kBodyClearanceM = 0.30;
-constexpr double kBodyHeightM = 0.55;
-constexpr double kCabinHeightM = 0.50;
+constexpr double kBodyClearance_m = 0.30;
+constexpr double kBodyHeight_m = 0.55;
+constexpr double kCabinHeight_m = 0.50;
 constexpr double kCabinLengthFraction = 0.50;
 constexpr double kCabinWidthFraction = 0.86;
 constexpr double kCabinRearShiftFraction = 0.08;  // cabin sits behind the middle, shows heading
-constexpr double kWheelRadiusM = 0.33;
-constexpr double kWheelWidthM = 0.24;
-constexpr double kWheelProtrusionM = 0.06;  // beyond the body side so that steering is visible
+constexpr double kWheelRadius_m = 0.33;
+constexpr double kWheelWidth_m = 0.24;
+constexpr double kWheelProtrusion_m = 0.06;  // beyond the body side so that steering is visible
 // low-mu tint saturates at this friction coefficient
 constexpr double kLowestTintMu = 0.3;
 
@@ -32,20 +32,20 @@ void AddCar(const FrameScene& frame, MeshBuilder* solid) {
   const auto at = [&](double fwd, double left, double z) {
     return Vec3{p.x + fwd * cy - left * sy, p.y + fwd * sy + left * cy, z};
   };
-  solid->Box(at(0.0, 0.0, kBodyClearanceM), p.yaw, d.length_m, d.width_m, kBodyHeightM,
+  solid->Box(at(0.0, 0.0, kBodyClearance_m), p.yaw, d.length_m, d.width_m, kBodyHeight_m,
              palette::kCarBody);
-  solid->Box(at(-kCabinRearShiftFraction * d.length_m, 0.0, kBodyClearanceM + kBodyHeightM), p.yaw,
-             kCabinLengthFraction * d.length_m, kCabinWidthFraction * d.width_m, kCabinHeightM,
-             palette::kCarCabin);
-  const double inner = d.track_m / 2.0 - kWheelWidthM / 2.0;
+  solid->Box(at(-kCabinRearShiftFraction * d.length_m, 0.0, kBodyClearance_m + kBodyHeight_m),
+             p.yaw, kCabinLengthFraction * d.length_m, kCabinWidthFraction * d.width_m,
+             kCabinHeight_m, palette::kCarCabin);
+  const double inner = d.track_m / 2.0 - kWheelWidth_m / 2.0;
   const double outer =
-      std::max(d.track_m / 2.0 + kWheelWidthM / 2.0, d.width_m / 2.0 + kWheelProtrusionM);
+      std::max(d.track_m / 2.0 + kWheelWidth_m / 2.0, d.width_m / 2.0 + kWheelProtrusion_m);
   const double lateral = (inner + outer) / 2.0;
   for (const double fwd : {d.wheelbase_m / 2.0, -d.wheelbase_m / 2.0}) {
     const double yaw = fwd > 0.0 ? p.yaw + frame.road_wheel_angle_rad : p.yaw;
     for (const double side : {1.0, -1.0}) {
-      solid->Box(at(fwd, side * lateral, 0.0), yaw, 2.0 * kWheelRadiusM, outer - inner,
-                 2.0 * kWheelRadiusM, palette::kWheel);
+      solid->Box(at(fwd, side * lateral, 0.0), yaw, 2.0 * kWheelRadius_m, outer - inner,
+                 2.0 * kWheelRadius_m, palette::kWheel);
     }
   }
 }

@@ -19,8 +19,8 @@ extern char** environ;
 namespace teleopsim::render {
 namespace {
 
-constexpr int kPipeBytes = 1 << 20;     // fewer wake-ups per 3.7 MB frame at 720p
-constexpr std::size_t kLogTail = 2000;  // bytes of ffmpeg's log quoted in errors
+constexpr int kPipeSize_bytes = 1 << 20;  // fewer wake-ups per 3.7 MB frame at 720p
+constexpr std::size_t kLogTail = 2000;    // bytes of ffmpeg's log quoted in errors
 
 std::runtime_error MissingFfmpeg(const std::string& ffmpeg, const std::string& detail) {
   return std::runtime_error("video output needs ffmpeg, but '" + ffmpeg + "' " + detail +
@@ -98,7 +98,7 @@ VideoSink::VideoSink(const std::filesystem::path& path, int width, int height, d
     throw std::runtime_error(std::string("cannot create a pipe to ffmpeg: ") +
                              std::strerror(errno));
   }
-  ::fcntl(fds[1], F_SETPIPE_SZ, kPipeBytes);  // a hint: the default size only costs speed
+  ::fcntl(fds[1], F_SETPIPE_SZ, kPipeSize_bytes);  // a hint: the default size only costs speed
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);

@@ -14,6 +14,8 @@
 #include <numbers>
 #include <random>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -544,6 +546,25 @@ TEST(Nmpc, IpoptCpuTimeReadsZero) {
   ASSERT_EQ(app->Statistics()->IterationCount(), params.max_iterations);
   EXPECT_EQ(app->Statistics()->TotalCpuTime(), 0.0);
   EXPECT_GT(app->Statistics()->TotalWallclockTime(), 0.0);
+}
+
+TEST(Nmpc, OptionsThatNeedIpoptsCpuTimeAreRefused) {
+  // With CpuTime replaced these would never act; the message names the way out.
+  for (const char* name :
+       {"max_cpu_time", "print_timing_statistics", "timing_statistics", "Max_CPU_Time"}) {
+    EXPECT_THROW(CheckIpoptOption(name), std::invalid_argument) << name;
+  }
+  try {
+    CheckIpoptOption("max_cpu_time");
+    ADD_FAILURE() << "max_cpu_time accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("max_cpu_time"), std::string::npos) << message;
+    EXPECT_NE(message.find("section 12"), std::string::npos) << message;
+    EXPECT_NE(message.find("nmpc.realtime_deadline_ms"), std::string::npos) << message;
+  }
+  EXPECT_NO_THROW(CheckIpoptOption("tol"));
+  EXPECT_NO_THROW(CheckIpoptOption("max_iter"));
 }
 
 #ifdef TELEOPSIM_MUMPS_5_5

@@ -93,10 +93,10 @@ TEST_F(RenderTest, OverviewShowsRoadTintAndGrass) {
   const struct {
     Vec3 p;
     Rgba color;
-  } probes[] = {{{kStraightM + kRadiusM - 1.0, kRadiusM, 0.0}, RoadColor(0.5)},
-                {{-kRadiusM + 1.0, kRadiusM, 0.0}, RoadColor(0.33)},
+  } probes[] = {{{kStraight_m + kRadius_m - 1.0, kRadius_m, 0.0}, RoadColor(0.5)},
+                {{-kRadius_m + 1.0, kRadius_m, 0.0}, RoadColor(0.33)},
                 {{2.0, 1.0, 0.0}, RoadColor(1.0)},
-                {{6.0, kRadiusM, 0.0}, palette::kGround}};
+                {{6.0, kRadius_m, 0.0}, palette::kGround}};
   for (const auto& probe : probes) {
     const auto px = camera.Project(probe.p);
     ASSERT_TRUE(px.has_value());

@@ -17,22 +17,22 @@ struct Sample {
 // Centreline of the loop, starting at the origin heading +x, counter-clockwise.
 std::vector<Sample> Centerline() {
   std::vector<Sample> out;
-  const double arc = kPi * kRadiusM;
-  const double total = 2.0 * kStraightM + 2.0 * arc;
-  const int n = static_cast<int>(std::lround(total / kSpacingM));
+  const double arc = kPi * kRadius_m;
+  const double total = 2.0 * kStraight_m + 2.0 * arc;
+  const int n = static_cast<int>(std::lround(total / kSpacing_m));
   for (int i = 0; i <= n; ++i) {
     double s = total * i / n;
     Sample q;
-    if (s <= kStraightM) {
+    if (s <= kStraight_m) {
       q = {{s, 0.0}, 0.0, 1.0};
-    } else if ((s -= kStraightM) <= arc) {
-      const double a = s / kRadiusM;
-      q = {{kStraightM + kRadiusM * std::sin(a), kRadiusM - kRadiusM * std::cos(a)}, a, 0.5};
-    } else if ((s -= arc) <= kStraightM) {
-      q = {{kStraightM - s, 2.0 * kRadiusM}, kPi, 1.0};
+    } else if ((s -= kStraight_m) <= arc) {
+      const double a = s / kRadius_m;
+      q = {{kStraight_m + kRadius_m * std::sin(a), kRadius_m - kRadius_m * std::cos(a)}, a, 0.5};
+    } else if ((s -= arc) <= kStraight_m) {
+      q = {{kStraight_m - s, 2.0 * kRadius_m}, kPi, 1.0};
     } else {
-      const double a = (s - kStraightM) / kRadiusM;
-      q = {{-kRadiusM * std::sin(a), kRadiusM + kRadiusM * std::cos(a)}, kPi + a, 0.33};
+      const double a = (s - kStraight_m) / kRadius_m;
+      q = {{-kRadius_m * std::sin(a), kRadius_m + kRadius_m * std::cos(a)}, kPi + a, 0.33};
     }
     out.push_back(q);
   }
@@ -46,7 +46,7 @@ TrackScene StadiumTrack() {
   TrackScene t;
   for (const Sample& q : Centerline()) {
     const Point2 left{-std::sin(q.heading), std::cos(q.heading)};
-    const double h = kWidthM / 2.0;
+    const double h = kWidth_m / 2.0;
     t.centerline.push_back(q.p);
     t.left_edge.push_back({q.p.x + h * left.x, q.p.y + h * left.y});
     t.right_edge.push_back({q.p.x - h * left.x, q.p.y - h * left.y});
@@ -54,13 +54,13 @@ TrackScene StadiumTrack() {
   }
   // letters in the infield, next to their regions
   t.regions = {{"A", {12.0, 4.5}},
-               {"B", {kStraightM + kRadiusM - 4.5, kRadiusM}},
-               {"C", {12.0, 2.0 * kRadiusM - 4.5}},
-               {"D", {-kRadiusM + 4.5, kRadiusM}}};
+               {"B", {kStraight_m + kRadius_m - 4.5, kRadius_m}},
+               {"C", {12.0, 2.0 * kRadius_m - 4.5}},
+               {"D", {-kRadius_m + 4.5, kRadius_m}}};
   for (int i = 0; i < 4; ++i) {
-    t.cones.push_back({4.0 + 5.0 * i, 2.0 * kRadiusM + (i % 2 == 0 ? 1.0 : -1.0)});
+    t.cones.push_back({4.0 + 5.0 * i, 2.0 * kRadius_m + (i % 2 == 0 ? 1.0 : -1.0)});
   }
-  t.gusts.push_back({{12.0, 2.0 * kRadiusM}, {0.0, -1.0}});
+  t.gusts.push_back({{12.0, 2.0 * kRadius_m}, {0.0, -1.0}});
   return t;
 }
 

@@ -14,10 +14,10 @@
 #include <string_view>
 #include <vector>
 
-#include "app/sim/closed_loop.h"
 #include "app/config/config_keys.h"
 #include "app/config/run_keys.h"
 #include "app/config/vehicle_keys.h"
+#include "app/sim/closed_loop.h"
 #include "control/nmpc.h"
 
 namespace {
@@ -97,11 +97,11 @@ BENCHMARK(BM_NmpcReplayLap)->Iterations(1)->Unit(benchmark::kSecond);
 
 // A placement (run start, reset after leaving the track) shows as a jump of the measured pose:
 // a 20 ms interval at 26 km/h moves 0.14 m.
-constexpr double kPlacementJumpM = 1.0;
+constexpr double kPlacementJump_m = 1.0;
 constexpr std::size_t kAfterPlacementSolves = 50;  // 1 s
 // The lap's hardest probes (region G's slide) take up to 144 iterations; at 100 some stopped.
 constexpr int kProbeMaxIterations = 1000;
-constexpr double kPathTolM = 0.05;  // the accuracy target's
+constexpr double kPathTol_m = 0.05;  // the accuracy target's
 
 struct PathDiffs {
   std::vector<double> m;  // a failed capped solve counts as infinitely far
@@ -113,7 +113,7 @@ struct PathDiffs {
     state.counters[prefix + "_within_5cm_pct"] =
         100.0 *
         static_cast<double>(
-            std::count_if(m.begin(), m.end(), [](double d) { return d <= kPathTolM; })) /
+            std::count_if(m.begin(), m.end(), [](double d) { return d <= kPathTol_m; })) /
         static_cast<double>(m.size());
     state.counters[prefix + "_median_m"] = Quantile(m, 0.5);
     state.counters[prefix + "_p99_m"] = Quantile(m, 0.99);
@@ -142,7 +142,7 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
       const auto& [measurement, reference] = lap.inputs[i];
       if (i == 0 ||
           std::hypot(measurement.X_WV.x - lap.inputs[i - 1].first.X_WV.x,
-                     measurement.X_WV.y - lap.inputs[i - 1].first.X_WV.y) > kPlacementJumpM) {
+                     measurement.X_WV.y - lap.inputs[i - 1].first.X_WV.y) > kPlacementJump_m) {
         nmpc.Reset();
         since_placement = 0;
         ++placements;
@@ -164,7 +164,7 @@ void BM_NmpcReplayCappedVsConverged(benchmark::State& state) {
       }
       all.m.push_back(worst);
       per_region[region[i]].m.push_back(worst);
-      if (worst > kPathTolM) {
+      if (worst > kPathTol_m) {
         miss_probe_iterations.push_back(probe.iterations);
         miss_capped_iterations.push_back(capped.iterations);
       }

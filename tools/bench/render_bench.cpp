@@ -21,7 +21,7 @@ using render::CameraMode;
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
 constexpr double kFps = 30.0;
-constexpr double kCarS = 120.0;  // where the car is on the paper track, m
+constexpr double kCarS_m = 120.0;  // where the car is on the paper track (arc length)
 
 const physics::Track& PaperTrack() {
   static const physics::Track track =
@@ -67,19 +67,19 @@ render::FrameScene PaperFrame() {
   const physics::Track& track = PaperTrack();
   render::FrameScene f;
   f.t = 20.0;
-  f.car = PoseAt(track, kCarS, 0.4);
+  f.car = PoseAt(track, kCarS_m, 0.4);
   f.road_wheel_angle_rad = 0.1;
-  f.delayed_pose = PoseAt(track, kCarS - 1.5, 0.3);
-  f.predicted_pose = PoseAt(track, kCarS + 0.2, 0.5);
-  f.reference_pose = PoseAt(track, kCarS + 4.0, 0.1);
+  f.delayed_pose = PoseAt(track, kCarS_m - 1.5, 0.3);
+  f.predicted_pose = PoseAt(track, kCarS_m + 0.2, 0.5);
+  f.reference_pose = PoseAt(track, kCarS_m + 4.0, 0.1);
   for (double ds = 0.0; ds <= 10.0; ds += 0.2) {
-    f.nmpc_path.push_back(At(track, kCarS + ds, 0.4 - 0.03 * ds));
+    f.nmpc_path.push_back(At(track, kCarS_m + ds, 0.4 - 0.03 * ds));
   }
-  for (double s = 0.0; s <= kCarS; s += 0.1) {
+  for (double s = 0.0; s <= kCarS_m; s += 0.1) {
     f.trail.push_back(At(track, s, 0.4 * std::sin(0.1 * s)));
   }
-  const Eigen::Vector2d wind = track.WindAt(kCarS);
-  f.wind.push_back({At(track, kCarS, 3.0), {wind.x(), wind.y()}});
+  const Eigen::Vector2d wind = track.WindAt(kCarS_m);
+  f.wind.push_back({At(track, kCarS_m, 3.0), {wind.x(), wind.y()}});
   f.hud.mode = "delay-srpt";
   f.hud.v_ref_mps = 26.0 / units::kKmhPerMps;
   f.hud.speed_mps = 7.1;
