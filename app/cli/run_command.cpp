@@ -17,7 +17,7 @@ namespace teleopsim::app {
 namespace {
 
 // --realtime without a value: a solve may take the NMPC's whole 50 Hz period.
-constexpr const char* kDefaultRealtimeDeadlineMs = "20";
+constexpr const char* kDefaultRealtimeDeadline_ms = "20";
 
 struct RunOptions {
   ConfigOptions config;
@@ -29,7 +29,7 @@ struct RunOptions {
   std::filesystem::path out;
   bool profile = false;
   std::filesystem::path human_input;
-  std::optional<std::string> realtime_ms;  // empty: kDefaultRealtimeDeadlineMs
+  std::optional<std::string> realtime_ms;  // empty: kDefaultRealtimeDeadline_ms
   VideoOptions video;
 };
 
@@ -47,7 +47,7 @@ int Run(const RunOptions& o) {
     flags.push_back("vehicle.file=" + o.vehicle_file);
   if (o.realtime_ms)
     flags.push_back(std::string("nmpc.realtime_deadline_ms=") +
-                    (o.realtime_ms->empty() ? kDefaultRealtimeDeadlineMs : *o.realtime_ms));
+                    (o.realtime_ms->empty() ? kDefaultRealtimeDeadline_ms : *o.realtime_ms));
   // everything is checked before any work starts
   const Config config = o.config.Resolve(BuildSchema(), flags);
   const RunSetup setup = PrepareRun(config);

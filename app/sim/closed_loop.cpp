@@ -33,8 +33,8 @@ using units::kDegPerRad;
 using Phase = RunTiming::Phase;
 using units::kMpsPerKmh;
 
-constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
-constexpr double kStallGainM = 0.5;  // m of track a car must gain within reset.stall_time_s
+constexpr double kEndMargin = 0.05;   // m before the end of the track that counts as arrived
+constexpr double kStallGain_m = 0.5;  // m of track a car must gain within reset.stall_time_s
 // a message due at this step's time counts as arrived despite the rounding of t_send + delay
 constexpr double kArrivalSlack = 1e-9;  // s
 
@@ -224,7 +224,7 @@ class ClosedLoop {
   Clock::time_point wall_start_, phase_start_;
 
   double s_hint_ = 0.0;
-  // the stall rule: the furthest arc length reached and when it was last passed by kStallGainM
+  // the stall rule: the furthest arc length reached and when it was last passed by kStallGain_m
   double progress_s_ = 0.0;
   double progress_t_ = 0.0;
   int furthest_region_ = 0;
@@ -439,7 +439,7 @@ void ClosedLoop::Lap(RunTiming::Phase phase) {
 bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, double t) {
   const int region = track_.RegionAt(proj.s);
   const int last = static_cast<int>(track_.regions().size()) - 1;
-  if (proj.s > progress_s_ + kStallGainM) {
+  if (proj.s > progress_s_ + kStallGain_m) {
     progress_s_ = proj.s;
     progress_t_ = t;
   }

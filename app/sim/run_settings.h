@@ -55,7 +55,7 @@ struct RunSettings {
   double reset_cte_m = 2.5;        // a region past this is reset at its end
   double reset_heading_deg = 60.0;
   double lost_cte_m = 8.0;     // past this the region ends at once
-  double stall_time_s = 10.0;  // no kStallGainM of progress for this long: lost too; 0 = off
+  double stall_time_s = 10.0;  // no kStallGain_m of progress for this long: lost too; 0 = off
   double end_s = -1.0;         // < 0: the whole track; else stop at this arc length (tuning)
 };
 

@@ -18,8 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMinFps = 1.0;
-constexpr double kMaxFps = 240.0;
+constexpr double kMinRate_fps = 1.0;
+constexpr double kMaxRate_fps = 240.0;
 // MSAA off: llvmpipe renders 4x MSAA at a quarter of the speed (tools/bench render_bench),
 // which would make the encoder wait on the renderer
 constexpr int kMsaaSamples = 0;
@@ -162,7 +162,7 @@ void ValidateVideoOptions(const VideoOptions& options, const fs::path& out, doub
     throw std::runtime_error("--size must be even and non-zero (H.264 in yuv420p), got " +
                              std::to_string(options.width) + "x" + std::to_string(options.height));
   }
-  if (!(options.fps >= kMinFps && options.fps <= kMaxFps)) {
+  if (!(options.fps >= kMinRate_fps && options.fps <= kMaxRate_fps)) {
     char text[64];
     std::snprintf(text, sizeof text, "%g", options.fps);
     throw std::runtime_error("--fps must be within 1..240, got " + std::string(text));
