@@ -4,10 +4,10 @@
 #include <memory>
 #include <optional>
 
-#include "app/sim/closed_loop.h"
 #include "app/config/config.h"
-#include "app/gui/plot_history.h"
 #include "app/config/run_setup.h"
+#include "app/gui/plot_history.h"
+#include "app/sim/closed_loop.h"
 
 namespace teleopsim::app::gui {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "app/sim/closed_loop.h"
 #include "app/io/scene_builder.h"
+#include "app/sim/closed_loop.h"
 #include "physics/track.h"
 #include "physics/vehicle_params.h"
 #include "render/camera.h"
