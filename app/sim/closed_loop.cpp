@@ -5,9 +5,11 @@
 #include <optional>
 #include <stdexcept>
 
+#include "app/sim/frame_schedule.h"
+#include "app/sim/loop_params.h"
+#include "app/sim/region_rules.h"
 #include "control/delay_channel.h"
 #include "control/drivers.h"
-#include "control/gains_table.h"
 #include "control/human_operator.h"
 #include "control/kinematic_model.h"
 #include "control/reference_pose_decider.h"
@@ -18,63 +20,18 @@
 
 namespace teleopsim::app {
 
-const char* const kTimeseriesHeader =
-    "t,s,region,x,y,z,roll,pitch,yaw,v,steer_wheel_deg,road_wheel_deg,cte,heading_err,tau1,"
-    "tau2_transit,tau2_age,x_del,y_del,yaw_del,x_pred,y_pred,yaw_pred,x_ref,y_ref,yaw_ref,"
-    "wind_mps\n";
-
 namespace {
 
 using control::Command;
 using control::Pose2;
 using control::StateFrame;
 using physics::VehicleState;
-using units::kDegPerRad;
 using Phase = RunTiming::Phase;
 using units::kMpsPerKmh;
 
-constexpr double kEndMargin = 0.05;   // m before the end of the track that counts as arrived
-constexpr double kStallGain_m = 0.5;  // m of track a car must gain within reset.stall_time_s
+constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
 // a message due at this step's time counts as arrived despite the rounding of t_send + delay
 constexpr double kArrivalSlack = 1e-9;  // s
-
-// independent, reproducible streams per purpose from the run's seed (splitmix64)
-std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
-
-control::DelayModelConfig NoDelay() {
-  control::DelayModelConfig c;
-  c.kind = control::DelayKind::kConstant;
-  c.constant_s = 0.0;
-  return c;
-}
-
-// running sums of one region's metrics
-struct Accumulator {
-  double cte2_dt = 0.0, speed_dt = 0.0, time = 0.0, max_cte = 0.0, max_heading = 0.0;
-  void Add(double cte, double heading_err, double speed, double dt) {
-    cte2_dt += cte * cte * dt;
-    speed_dt += speed * dt;
-    time += dt;
-    max_cte = std::max(max_cte, std::abs(cte));
-    max_heading = std::max(max_heading, std::abs(heading_err));
-  }
-  RegionMetrics Finish(const std::string& name, bool reset) const {
-    RegionMetrics m;
-    m.region = name;
-    m.rms_cte_m = time > 0.0 ? std::sqrt(cte2_dt / time) : 0.0;
-    m.max_cte_m = max_cte;
-    m.max_heading_err_rad = max_heading;
-    m.time_s = time;
-    m.mean_speed_mps = time > 0.0 ? speed_dt / time : 0.0;
-    m.reset = reset;
-    return m;
-  }
-};
 
 class ClosedLoop {
  public:
@@ -101,9 +58,8 @@ class ClosedLoop {
         decider_(settings.decider_horizon_s, vehicle.cg_to_front_m),
         human_({.max_road_wheel_rad = MaxRoadWheel(vehicle), .wheelbase_m = vehicle.wheelbase()}),
         v_ref_(settings.speed_kmh * kMpsPerKmh),
-        gain_(Gain(settings)),
-        accumulators_(track.regions().size()),
-        region_reset_(track.regions().size(), false) {
+        gain_(DriverGain(settings)),
+        regions_(track, settings) {
     if (settings.mode.human && !human_steer_) {
       throw std::invalid_argument(std::string("mode ") + settings.mode.name +
                                   " needs a person (teleopsim-gui) or a recorded human input");
@@ -129,42 +85,6 @@ class ClosedLoop {
   RunResult Finish();
 
  private:
-  static double MaxRoadWheel(const physics::VehicleParams& p) {
-    return p.steering.max_road_wheel_deg / kDegPerRad;
-  }
-  static control::SmithPredictorParams SmithParams(const RunSettings& s,
-                                                   const physics::VehicleParams& p) {
-    control::SmithPredictorParams sp = s.smith;
-    // the nominal model: the car's nominal geometry and actuator, nothing of mu or wind
-    sp.model.wheelbase_m = p.wheelbase();
-    sp.model.cg_to_rear_m = p.cg_to_rear_m;
-    sp.model.steer_ratio = p.steering.ratio;
-    sp.model.steer_rate_limit_dps = p.steering.rate_limit_dps;
-    sp.model.max_road_wheel_rad = MaxRoadWheel(p);
-    sp.tau1_s = s.mode.delayed ? s.uplink.constant_s * s.uplink.scale : 0.0;
-    return sp;
-  }
-  static control::SrptControllerParams SrptParams(const RunSettings& s,
-                                                  const physics::VehicleParams& p) {
-    control::SrptControllerParams sp = s.srpt;
-    // the NMPC knows the car's nominal geometry and its actuator limit
-    sp.nmpc.wheelbase_m = sp.estimator.wheelbase_m = p.wheelbase();
-    sp.nmpc.cg_to_rear_m = sp.estimator.cg_to_rear_m = p.cg_to_rear_m;
-    sp.nmpc.max_road_wheel_rad = MaxRoadWheel(p);
-    sp.steer_ratio = p.steering.ratio;
-    sp.nmpc.max_steer_rate_radps = p.steering.rate_limit_dps / kDegPerRad / p.steering.ratio;
-    return sp;
-  }
-  static double Gain(const RunSettings& s) {
-    if (s.mode.driver == DriverKind::kReferencePose)
-      return 0.0;
-    if (s.gain_override > 0.0)
-      return s.gain_override;
-    const bool lookahead = s.mode.driver == DriverKind::kLookahead;
-    return control::GainsTable::Load(lookahead ? s.lookahead_gains : s.stanley_gains)
-        .At(s.speed_kmh);
-  }
-
   // puts the car on the centreline at s, aligned, at V_ref, and flushes every buffer
   void PlaceCar(double s);
   StateFrame Frame() const;
@@ -183,17 +103,15 @@ class ClosedLoop {
   void EmitFrames(const physics::TrackProjection& proj);
   // with --profile, adds the time since the previous lap to `phase`
   void Lap(RunTiming::Phase phase);
-  // returns false when the run is over
-  bool CheckRegions(const physics::TrackProjection& proj, double t);
+  // the region rules and metrics after a step; returns false when the run is over
+  bool CheckRegions(const physics::TrackProjection& proj, const VehicleState& after);
 
   using Clock = std::chrono::steady_clock;
 
   const physics::Track& track_;
-  const FrameHook frames_;
+  FrameSchedule frames_;
   const HumanSteer human_steer_;
   const RunProbes probes_;
-  long next_frame_ = 0;
-  std::size_t next_extra_ = 0;
   std::vector<control::Pose2> nmpc_path_;   // the latest solve's, for frames
   std::optional<double> lateral_capacity_;  // the latest solve's grip estimate, for frames
   bool failures_forced_ = false;
@@ -224,14 +142,7 @@ class ClosedLoop {
   Clock::time_point wall_start_, phase_start_;
 
   double s_hint_ = 0.0;
-  // the stall rule: the furthest arc length reached and when it was last passed by kStallGain_m
-  double progress_s_ = 0.0;
-  double progress_t_ = 0.0;
-  int furthest_region_ = 0;
-  std::vector<Accumulator> accumulators_;
-  std::vector<bool> region_reset_;
-  Accumulator lap_;
-  int resets_ = 0;
+  RegionRules regions_;
 
   // what the operator last used, for the log
   double tau2_transit_ = 0.0, tau2_age_ = 0.0;
@@ -249,8 +160,7 @@ void ClosedLoop::PlaceCar(double s) {
   const physics::CenterlinePoint c = track_.At(s);
   vehicle_.Reset({.p_W = c.p_W, .yaw = c.heading, .speed = v_ref_});
   s_hint_ = s;
-  progress_s_ = s;
-  progress_t_ = vehicle_.state().t;
+  regions_.Placed(s, vehicle_.state().t);
   // flush in-flight messages, then prime both links as at a run start
   downlink_.Flush();
   uplink_.Flush();
@@ -413,18 +323,9 @@ FrameSample ClosedLoop::MakeSample(double t, const physics::TrackProjection& pro
 }
 
 void ClosedLoop::EmitFrames(const physics::TrackProjection& proj) {
-  // frames at exact simulated times k / rate and the extra times (the first step past each)
   const double t = vehicle_.state().t;
-  const bool frame_due =
-      frames_.rate_hz > 0.0 && FrameDue(static_cast<double>(next_frame_) / frames_.rate_hz, t);
-  const bool extra_due =
-      next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t);
-  if (!frame_due && !extra_due)
-    return;
-  frames_.on_frame(MakeSample(t, proj));
-  next_frame_ += frame_due ? 1 : 0;
-  while (next_extra_ < frames_.extra_times.size() && FrameDue(frames_.extra_times[next_extra_], t))
-    ++next_extra_;
+  if (frames_.Due(t))
+    frames_.Emit(t, MakeSample(t, proj));
 }
 
 void ClosedLoop::Lap(RunTiming::Phase phase) {
@@ -436,35 +337,12 @@ void ClosedLoop::Lap(RunTiming::Phase phase) {
   phase_start_ = now;
 }
 
-bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, double t) {
-  const int region = track_.RegionAt(proj.s);
-  const int last = static_cast<int>(track_.regions().size()) - 1;
-  if (proj.s > progress_s_ + kStallGain_m) {
-    progress_s_ = proj.s;
-    progress_t_ = t;
-  }
-  // a car that stopped making progress is as lost as one off the track: its region ends
-  const bool stalled = settings_.stall_time_s > 0.0 && t - progress_t_ > settings_.stall_time_s;
-  const bool lost = std::abs(proj.lateral_m) > settings_.lost_cte_m || stalled;
-  int next = -1;  // the region to restart the car at, if any
-  if (region > furthest_region_ || lost) {
-    // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
-    const Accumulator& a = accumulators_[furthest_region_];
-    const bool exceeded = a.max_cte > settings_.reset_cte_m ||
-                          a.max_heading * kDegPerRad > settings_.reset_heading_deg || lost;
-    if (exceeded) {
-      region_reset_[furthest_region_] = true;
-      next = furthest_region_ + 1;
-    }
-    furthest_region_ = std::max(furthest_region_, region);
-  }
-  if (next > last)
-    return false;  // the last region ended in a reset: the run is over
-  if (next >= 0) {
-    ++resets_;
-    furthest_region_ = next;
-    PlaceCar(track_.regions()[next].s_start);
-  }
+bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, const VehicleState& after) {
+  const RegionRules::Verdict verdict = regions_.Check(proj, after.t, after.v_B.x(), settings_.dt);
+  if (verdict.over)
+    return false;  // the last region ended in a reset
+  if (verdict.restart_s)
+    PlaceCar(*verdict.restart_s);
   return proj.s < end_s_ - kEndMargin;
 }
 
@@ -507,14 +385,7 @@ bool ClosedLoop::Step() {
   if ((n + 1) % record_every_ == 0)
     Record(after.t, proj);
   EmitFrames(proj);
-  const int resets_before = resets_;
-  const bool more = CheckRegions(proj, after.t);
-  // a step that ended in a reset counts for no region: the car has been moved
-  if (resets_ == resets_before) {
-    const int region = track_.RegionAt(proj.s);
-    accumulators_[region].Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
-    lap_.Add(proj.lateral_m, proj.heading_error, after.v_B.x(), dt);
-  }
+  const bool more = CheckRegions(proj, after);
   Lap(Phase::kRecord);
   // every region driven (the last one possibly ending in a reset), or out of time
   finished_ = !more;
@@ -525,11 +396,9 @@ bool ClosedLoop::Step() {
 RunResult ClosedLoop::Finish() {
   done_ = true;
   RunResult result;
-  for (std::size_t r = 0; r < track_.regions().size(); ++r) {
-    result.regions.push_back(accumulators_[r].Finish(track_.regions()[r].name, region_reset_[r]));
-  }
-  result.lap = lap_.Finish("lap", resets_ > 0);
-  result.resets = resets_;
+  result.regions = regions_.Regions();
+  result.lap = regions_.Lap();
+  result.resets = regions_.resets();
   result.finished = finished_;
   result.timeseries = std::move(timeseries_);
   result.human_input = std::move(human_input_);

@@ -4,7 +4,9 @@ teleopsim_add_test(app_test
   cli/maneuver_command_test.cpp
   cli/run_command_test.cpp
   cli/track_command_test.cpp
+  config/config_output_test.cpp
   config/config_test.cpp
+  config/config_value_test.cpp
   config/data_dir_test.cpp
   config/vehicle_keys_test.cpp
   io/run_csv_test.cpp

@@ -4,6 +4,8 @@ teleopsim_add_test(control_test
   grip_test.cpp
   human_operator_test.cpp
   nmpc_closed_loop_test.cpp
+  nmpc_problem_test.cpp
+  nmpc_stubs_test.cpp
   nmpc_test.cpp
   smith_predictor_test.cpp
   LIBS teleopsim_control)
