@@ -25,7 +25,8 @@ target_compile_options(teleopsim_options INTERFACE -Wall -Wextra -Wpedantic -Wsh
 target_include_directories(teleopsim_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The binaries find their data next to themselves (app/config/data_dir.h): bin/../share/teleopsim.
-# The build tree gets the installed layout as links into the source tree.
+# The build tree gets the installed layout as links into the source tree; report.py imports its
+# teleopsim_report package from next to its resolved path, so the package needs no link.
 set(TELEOPSIM_DATA_DESTINATION share/teleopsim)
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION})
 file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/assets
@@ -34,6 +35,8 @@ file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/tools/report.py
      ${CMAKE_BINARY_DIR}/${TELEOPSIM_DATA_DESTINATION}/report.py SYMBOLIC)
 install(DIRECTORY assets/ DESTINATION ${TELEOPSIM_DATA_DESTINATION}/assets)
 install(PROGRAMS tools/report.py DESTINATION ${TELEOPSIM_DATA_DESTINATION})
+install(DIRECTORY tools/teleopsim_report/ DESTINATION ${TELEOPSIM_DATA_DESTINATION}/teleopsim_report
+        FILES_MATCHING PATTERN "*.py")
 
 add_subdirectory(physics)
 add_subdirectory(control)
