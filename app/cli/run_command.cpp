@@ -89,7 +89,7 @@ int Run(const RunOptions& o) {
   std::printf("%s at %g km/h, seed %llu: lap RMS cte %.3f m, max %.3f m, %d reset(s), %s\n",
               settings.mode.name, settings.speed_kmh,
               static_cast<unsigned long long>(settings.seed), result.lap.rms_cte_m,
-              result.lap.max_cte_m, result.resets, result.finished ? "finished" : "timed out");
+              result.lap.max_cte_m, result.resets, result.finished ? "finished" : "did not reach the end");
   std::printf("%.1f s simulated in %.2f s wall (%.0fx real time)\n", result.timing.sim_s,
               result.timing.wall_s, result.timing.sim_s / std::max(result.timing.wall_s, 1e-9));
   if (o.profile) {

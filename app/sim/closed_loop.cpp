@@ -29,7 +29,6 @@ using physics::VehicleState;
 using Phase = RunTiming::Phase;
 using units::kMpsPerKmh;
 
-constexpr double kEndMargin = 0.05;  // m before the end of the track that counts as arrived
 // a message due at this step's time counts as arrived despite the rounding of t_send + delay
 constexpr double kArrivalSlack = 1e-9;  // s
 
@@ -68,7 +67,6 @@ class ClosedLoop {
       srpt_.emplace(SrptParams(settings, vehicle), settings.dt);
       srpt_->RecordInputs(probes.nmpc_inputs);
     }
-    end_s_ = settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
     PlaceCar(0.0);
     steps_ = std::lround(settings_.max_time_s / settings_.dt);
     steps_per_second_ = std::lround(1.0 / settings_.dt);
@@ -103,7 +101,7 @@ class ClosedLoop {
   void EmitFrames(const physics::TrackProjection& proj);
   // with --profile, adds the time since the previous lap to `phase`
   void Lap(RunTiming::Phase phase);
-  // the region rules and metrics after a step; returns false when the run is over
+  // the region rules and metrics after a step; false when the run is over
   bool CheckRegions(const physics::TrackProjection& proj, const VehicleState& after);
 
   using Clock = std::chrono::steady_clock;
@@ -131,7 +129,6 @@ class ClosedLoop {
   std::optional<control::SrptController> srpt_;
   const double v_ref_;
   const double gain_;
-  double end_s_ = 0.0;
   long steps_ = 0;  // the max_time_s budget
   // the integer schedule: plant steps per second, operator ticks per second, steps per row
   long steps_per_second_ = 0, operator_rate_ = 0, record_every_ = 0;
@@ -339,11 +336,10 @@ void ClosedLoop::Lap(RunTiming::Phase phase) {
 
 bool ClosedLoop::CheckRegions(const physics::TrackProjection& proj, const VehicleState& after) {
   const RegionRules::Verdict verdict = regions_.Check(proj, after.t, after.v_B.x(), settings_.dt);
-  if (verdict.over)
-    return false;  // the last region ended in a reset
+  finished_ = verdict.finished;
   if (verdict.restart_s)
     PlaceCar(*verdict.restart_s);
-  return proj.s < end_s_ - kEndMargin;
+  return !verdict.over;
 }
 
 bool ClosedLoop::Step() {
@@ -387,8 +383,7 @@ bool ClosedLoop::Step() {
   EmitFrames(proj);
   const bool more = CheckRegions(proj, after);
   Lap(Phase::kRecord);
-  // every region driven (the last one possibly ending in a reset), or out of time
-  finished_ = !more;
+  // at the end, lost in the last region, or out of time
   done_ = !more || n_ >= steps_;
   return !done_;
 }

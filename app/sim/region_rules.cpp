@@ -9,7 +9,14 @@ namespace teleopsim::app {
 
 namespace {
 
-constexpr double kStallGain_m = 0.5;  // m of track a car must gain within reset.stall_time_s
+constexpr double kStallGain_m = 0.5;   // m of track a car must gain within reset.stall_time_s
+constexpr double kEndMargin_m = 0.05;  // m before the end of the track that counts as arrived
+
+double EndOf(const physics::Track& track, const RunSettings& settings) {
+  const double end_s =
+      settings.end_s > 0.0 ? std::min(settings.end_s, track.length()) : track.length();
+  return end_s - kEndMargin_m;
+}
 
 }  // namespace
 
@@ -35,6 +42,7 @@ RegionMetrics RegionRules::Accumulator::Finish(const std::string& name, bool res
 
 RegionRules::RegionRules(const physics::Track& track, const RunSettings& settings)
     : track_(track),
+      end_s_(EndOf(track, settings)),
       reset_cte_m_(settings.reset_cte_m),
       reset_heading_deg_(settings.reset_heading_deg),
       lost_cte_m_(settings.lost_cte_m),
@@ -58,26 +66,35 @@ RegionRules::Verdict RegionRules::Check(const physics::TrackProjection& proj, do
   // a car that stopped making progress is as lost as one off the track: its region ends
   const bool stalled = stall_time_s_ > 0.0 && t - progress_t_ > stall_time_s_;
   const bool lost = std::abs(proj.lateral_m) > lost_cte_m_ || stalled;
-  int next = -1;  // the region to restart the car at, if any
-  if (region > furthest_region_ || lost) {
-    // leaving furthest_region_: past the thresholds (or lost) it is reset to the next start
+  const bool arrived = proj.s >= end_s_ && !lost;
+  bool reset = false;
+  if (region > furthest_region_ || lost || arrived) {
+    // leaving furthest_region_ (for the next one or at the end): past the thresholds, or lost,
+    // it ends in a reset, counted wherever it happens
     const Accumulator& a = accumulators_[furthest_region_];
-    const bool exceeded =
+    reset =
         a.max_cte > reset_cte_m_ || a.max_heading * units::kDegPerRad > reset_heading_deg_ || lost;
-    if (exceeded) {
+    if (reset) {
       region_reset_[furthest_region_] = true;
-      next = furthest_region_ + 1;
+      ++resets_;
     }
-    furthest_region_ = std::max(furthest_region_, region);
   }
-  if (next >= 0 && next <= last) {
-    ++resets_;
+  if (arrived) {
+    accumulators_[region].Add(proj.lateral_m, proj.heading_error, speed, dt);
+    lap_.Add(proj.lateral_m, proj.heading_error, speed, dt);
+    return {.over = true, .finished = true, .restart_s = std::nullopt};
+  }
+  if (reset) {
+    const int next = furthest_region_ + 1;
+    if (next > last)
+      return {.over = true, .finished = false, .restart_s = std::nullopt};
     furthest_region_ = next;
-    return {.over = false, .restart_s = track_.regions()[next].s_start};
+    return {.over = false, .finished = false, .restart_s = track_.regions()[next].s_start};
   }
+  furthest_region_ = std::max(furthest_region_, region);
   accumulators_[region].Add(proj.lateral_m, proj.heading_error, speed, dt);
   lap_.Add(proj.lateral_m, proj.heading_error, speed, dt);
-  return {.over = next > last, .restart_s = std::nullopt};
+  return {};
 }
 
 std::vector<RegionMetrics> RegionRules::Regions() const {

@@ -1,7 +1,7 @@
 #pragma once
 // The run's per-region metrics and the rules that end a region early (docs/design.md sections 8.2
-// and 8.3): the reset thresholds, the lost car (off the line or stalled) and the restart at the
-// next region's start.
+// and 8.3): the reset thresholds, the lost car (off the line or stalled), the restart at the
+// next region's start, and the end of the run.
 
 #include <optional>
 #include <string>
@@ -22,7 +22,9 @@ class RegionRules {
 
   // What one step's rules decided.
   struct Verdict {
-    bool over = false;                // the last region ended in a reset: the run is over
+    bool over = false;      // the run is over: the car reached the end, or was lost in the last
+                            // region it had to drive
+    bool finished = false;  // over at the end of the track: every region driven
     std::optional<double> restart_s;  // a region ended in a reset: place the car here
   };
 
@@ -30,7 +32,9 @@ class RegionRules {
   // starts over.
   void Placed(double s, double t);
   // The rules for the car at `proj` after the step ending at t, then the step's metrics at its
-  // speed over dt; a step that ends in a restart counts for no region (the car is moved).
+  // speed over dt; a step that ends in a reset counts for no region (the car is moved, or lost
+  // for good in the last region). Arriving at the end leaves the last region like any other:
+  // its thresholds are checked and a reset there is counted.
   Verdict Check(const physics::TrackProjection& proj, double t, double speed, double dt);
 
   std::vector<RegionMetrics> Regions() const;  // in track order
@@ -46,6 +50,7 @@ class RegionRules {
   };
 
   const physics::Track& track_;
+  const double end_s_;  // the arc length that counts as arrived
   const double reset_cte_m_, reset_heading_deg_, lost_cte_m_, stall_time_s_;
   // the stall rule: the furthest arc length reached and when it was last passed by kStallGain_m
   double progress_s_ = 0.0;

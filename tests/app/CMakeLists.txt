@@ -13,6 +13,7 @@ teleopsim_add_test(app_test
   sim/closed_loop_test.cpp
   sim/human_mode_test.cpp
   sim/maneuver_test.cpp
+  sim/region_rules_test.cpp
   video/video_test.cpp
   LIBS teleopsim_cli)
 add_dependencies(app_test teleopsim)

@@ -118,6 +118,26 @@ TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
   EXPECT_EQ(RunClosedLoop(f.track, f.vehicle, s, false).resets, 0);
 }
 
+TEST(ClosedLoop, ACarThatSlidesWideInTheLastRegionIsReset) {
+  const Fixture f;
+  // region A alone (it is the last), its curve icy: the car slides wide off the road in the last
+  // region of the run, which must count as a reset there, as anywhere else (issue 16, defect 0)
+  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
+  def.regions = {"A"};
+  def.segments.resize(4);
+  for (int seg : {1, 2, 3})
+    def.segments[seg].mu = kIce;
+  const physics::Track icy(def);
+  const RunSettings s = f.Settings("delay-lookahead", 20, 1);
+  const RunResult r = RunClosedLoop(icy, f.vehicle, s, false);
+  EXPECT_GT(r.regions[0].max_cte_m, s.reset_cte_m);
+  EXPECT_EQ(r.resets, 1);
+  EXPECT_TRUE(r.regions[0].reset);
+  EXPECT_TRUE(r.lap.reset);
+  // lost beyond lost_cte_m it never reached the end; else it arrived past the threshold
+  EXPECT_EQ(r.finished, r.regions[0].max_cte_m <= s.lost_cte_m);
+}
+
 TEST(ClosedLoop, SrptWritesItsSolvesAndIsReproducibleApartFromSolveTimes) {
   const Fixture f;
   const RunResult a = RunClosedLoop(f.track, f.vehicle, f.Settings("delay-srpt", 20, 5), false);
@@ -162,10 +182,13 @@ TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
   RunSettings s = f.Settings("delay-lookahead", 0.5, 1);
   s.stall_time_s = 2.0;
   const RunResult r = RunClosedLoop(f.track, f.vehicle, s, false);
-  // every region ends stalled; the car is placed at the next start, after the last none is left
-  EXPECT_EQ(r.resets, static_cast<int>(r.regions.size()) - 1);
+  // every region ends stalled and is counted; the car is placed at the next start, and the
+  // last one ends the run unfinished
+  EXPECT_EQ(r.resets, static_cast<int>(r.regions.size()));
   for (const RegionMetrics& region : r.regions)
     EXPECT_TRUE(region.reset) << region.region;
+  EXPECT_TRUE(r.lap.reset);
+  EXPECT_FALSE(r.finished);
   EXPECT_LT(r.lap.time_s, 2.5 * static_cast<double>(r.regions.size()));
   // the same crawl without the rule only ends at max_time_s
   s.stall_time_s = 0.0;
