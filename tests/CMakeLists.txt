@@ -22,6 +22,10 @@ add_subdirectory(render)
 find_program(TELEOPSIM_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME tools.report_selftest
          COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/tools/report.py --selftest)
+# the report on damaged inputs: FILE:LINE errors, exit status 1, nothing written (issue 16)
+add_test(NAME tools.report_inputs
+         COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_inputs_test.py
+                 ${CMAKE_SOURCE_DIR})
 
 # tools/: the dependency check catches an undeclared package; an installed tree runs on its own
 add_test(NAME tools.check_deps_selftest

@@ -8,8 +8,9 @@ Usage:
 Inputs (docs/design.md section 8.5): SWEEP/summary.csv (required), SWEEP/delay_scale.csv (optional),
 SWEEP/runs/<mode>_<speed>kmh_seed<N>[_ds<scale>]/timeseries.csv, SWEEP/report/track/*
 (centerline.csv, regions.csv, steer_rate.csv, track.json) and SWEEP/report/tuning/tuning_*.csv.
-Every figure whose inputs are missing is skipped and the report says so; only a missing summary.csv
-is an error. Needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib).
+Every figure whose inputs are missing is skipped and the report says so; a missing summary.csv
+or any input file that is present but invalid is an error: one `FILE:LINE: what (expected ...)`
+line each on stderr, exit status 1, nothing written. Needs numpy and matplotlib (Debian: python3-numpy python3-matplotlib).
 """
 
 import os
@@ -29,20 +30,22 @@ except ImportError:  # e.g. a pyenv python3 first in PATH: fall back to Debian's
     sys.exit(2)
 
 from teleopsim_report.generate import generate  # noqa: E402
+from teleopsim_report.inputs import InputError  # noqa: E402
 from teleopsim_report.selftest import selftest  # noqa: E402
 
 
-def main(argv):
+def main(argv: list[str]) -> int:
     if len(argv) == 2 and argv[1] == "--selftest":
         return selftest()
     if len(argv) != 2 or argv[1].startswith("-"):
         sys.stderr.write(__doc__)
         return 2
-    root = argv[1]
-    if not os.path.exists(os.path.join(root, "summary.csv")):
-        sys.stderr.write(f"report.py: {root}/summary.csv not found\n")
+    try:
+        generate(argv[1])
+    except InputError as e:
+        sys.stderr.write("".join(p + "\n" for p in e.problems))
+        sys.stderr.write(f"report.py: {len(e.problems)} problem(s) in the inputs; nothing written\n")
         return 1
-    generate(root)
     return 0
 
 

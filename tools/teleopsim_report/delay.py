@@ -41,7 +41,7 @@ def collect_transit(sw, max_runs=60):
                 if used >= max_runs:
                     break
                 ts = sw.timeseries(mode, v, seed, ["tau2_transit"])
-                if ts is None or ts["tau2_transit"] is None:
+                if ts is None:
                     continue
                 a = ts["tau2_transit"]
                 a = a[np.isfinite(a) & (a > 0)]

@@ -93,7 +93,7 @@ def fig_traversed(sw, speed, seed):
     trajs = {}
     for mode in sw.modes:
         ts = sw.timeseries(mode, speed, seed, ["x", "y"])
-        if ts is not None and ts["x"] is not None and ts["x"].size:
+        if ts is not None:
             trajs[mode] = break_jumps(ts["x"], ts["y"])
     if not trajs:
         raise FileNotFoundError(f"no timeseries at {speed:g} km/h seed {seed}")
@@ -139,7 +139,7 @@ def fig_speed(sw, speed, seed):
     data = {}
     for mode in modes:
         ts = sw.timeseries(mode, speed, seed, ["s", "v", "steer_wheel_deg"])
-        if ts is not None and ts["s"] is not None:
+        if ts is not None:
             data[mode] = ts
     if not data:
         raise FileNotFoundError(f"no timeseries of {', '.join(modes)} at {speed:g} km/h")
@@ -151,8 +151,7 @@ def fig_speed(sw, speed, seed):
         cut = np.flatnonzero(np.abs(np.diff(ts["s"])) > 2.0) + 1  # resets: do not join the jump
         s = np.insert(ts["s"], cut, np.nan)
         ax1.plot(s, np.insert(ts["v"] * 3.6, cut, np.nan), color=COLORS[mode], lw=1, label=mode)
-        if ts["steer_wheel_deg"] is not None:
-            ax2.plot(s, np.insert(ts["steer_wheel_deg"], cut, np.nan), color=COLORS[mode], lw=0.8, label=mode)
+        ax2.plot(s, np.insert(ts["steer_wheel_deg"], cut, np.nan), color=COLORS[mode], lw=0.8, label=mode)
     ax1.axhline(speed, color="k", ls=":", lw=1, label=f"V_ref {speed:g} km/h")
     ax1.set_ylabel("speed [km/h]")
     ax1.legend(fontsize=8, loc="lower left")

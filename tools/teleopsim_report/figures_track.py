@@ -1,19 +1,17 @@
 """Figures of the track export: the track, the tuning curves, the steer-rate requirement."""
 
 import math
-import os
 
 import matplotlib.pyplot as plt
 import numpy as np
 
 from .plot import draw_track, region_points, save, shade_regions
-from .sweep import read_csv_dicts, to_float
 
 def fig_track(sw):
     c = sw.centerline
     fig, ax = plt.subplots(figsize=(8, 6.5))
     # mu patches: a wide band under the centreline where mu < 1
-    mu = c["mu"] if c["mu"] is not None else np.ones(len(c["x"]))
+    mu = c["mu"]
     low = mu < 0.999
     ax.scatter(c["x"][low], c["y"][low], c=mu[low], cmap="viridis", vmin=0.2, vmax=1.0, s=60,
                alpha=0.35, edgecolors="none", zorder=1)
@@ -22,8 +20,8 @@ def fig_track(sw):
     cb.set_label("road adherence μ")
     # region labels, offset along the left normal
     span = max(np.ptp(c["x"]), np.ptp(c["y"]), 1.0)
-    heading = c["heading"] if c["heading"] is not None else np.arctan2(np.gradient(c["y"]), np.gradient(c["x"]))
-    for name in sw.region_bounds() or sorted(set(c["region"])) if c["region"] is not None else []:
+    heading = c["heading"]
+    for name in sw.region_bounds() or sorted(set(c["region"])):
         mask = c["region"] == name
         if not mask.any():
             continue
@@ -44,24 +42,10 @@ def fig_track(sw):
         ax.text(np.mean(p[0]), np.mean(p[1]), text, fontsize=7, color="darkorange", ha="center",
                 va="center", zorder=4)
     # gusts: arrow across the track at each gust centre
-    gusts = (sw.track_json or {}).get("gusts", []) or []
-    for g in gusts:
-        s0 = g.get("center_s") if isinstance(g, dict) else None
-        if s0 is None:
-            continue
-        i = int(np.argmin(np.abs(c["s"] - float(s0))))
+    for s0, frm in sw.track["gusts"] if sw.track else []:
+        i = int(np.argmin(np.abs(c["s"] - s0)))
         nx, ny = -math.sin(heading[i]), math.cos(heading[i])
-        sign = 1.0  # +1: the wind comes from the right of the driving direction
-        frm = str(g.get("from", "")).lower()
-        for k in ([] if frm in ("left", "right") else ["direction", "sign", "side", "peak_mps"]):
-            if k in g:
-                try:
-                    sign = -1.0 if float(g[k]) < 0 else 1.0
-                except (TypeError, ValueError):
-                    sign = -1.0 if str(g[k]).lower() in ("right", "-", "negative") else 1.0
-                break
-        if frm in ("left", "right"):
-            sign = -1.0 if frm == "left" else 1.0
+        sign = -1.0 if frm == "left" else 1.0  # +1: the wind comes from the right of the driving direction
         L = 0.08 * span
         # arrow points the way the wind blows: from the side it comes from, across the track
         x0, y0 = c["x"][i] - sign * L * nx, c["y"][i] - sign * L * ny
@@ -73,7 +57,7 @@ def fig_track(sw):
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    length = float(c["s"][-1]) if c["s"] is not None else float("nan")
+    length = float(c["s"][-1])
     ax.set_title(f"Track, regions A–H ({length:.0f} m)")
     ax.grid(alpha=0.3)
     fig.tight_layout()
@@ -81,18 +65,7 @@ def fig_track(sw):
 
 
 def fig_tuning(sw, driver, name):
-    path = os.path.join(sw.tuning_dir, f"tuning_{driver}.csv")
-    rows = read_csv_dicts(path)
-    by_speed = {}
-    for r in rows:
-        try:
-            by_speed.setdefault(float(r["speed_kmh"]), []).append(
-                (float(r["gain"]), to_float(r["rms_cte_m"]),
-                 str(r.get("reset", "0")).strip() in ("1", "true")))
-        except (KeyError, ValueError):
-            continue
-    if not by_speed:
-        raise ValueError(f"{path} has no rows")
+    by_speed = sw.tuning[driver]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     cmap = plt.get_cmap("plasma")
     speeds = sorted(by_speed)
@@ -126,21 +99,16 @@ def fig_tuning(sw, driver, name):
 
 
 def fig_steer_rate(sw):
-    rows = read_csv_dicts(os.path.join(sw.track_dir, "steer_rate.csv"))
-    by_speed = {}
-    for r in rows:
-        by_speed.setdefault(float(r["speed_kmh"]), []).append((float(r["s"]), float(r["steer_rate_dps"])))
-    limit = (sw.track_json or {}).get("steer_rate_limit_dps")
+    by_speed = sw.steer_rate
+    limit = sw.track["limit"] if sw.track else None
     fig, ax = plt.subplots(figsize=(10, 4.5))
     shade_regions(ax, sw.region_bounds())
     cmap = plt.get_cmap("viridis")
     speeds = sorted(by_speed)
-    peaks = {}
     for k, v in enumerate(speeds):
         pts = sorted(by_speed[v])
         s = np.array([p[0] for p in pts])
         r = np.abs(np.array([p[1] for p in pts]))
-        peaks[v] = (s, r)
         ax.plot(s, r, color=cmap(k / max(1, len(speeds) - 1) * 0.9), lw=1, label=f"{v:g} km/h")
     if limit is not None:
         ax.axhline(float(limit), color="r", ls="--", lw=1.5, label=f"limit {float(limit):g} °/s")

@@ -49,11 +49,12 @@ def findings(sw, extra):
                 if reg not in bounds:
                     continue
                 a, b = bounds[reg]
-                over = []
-                for v, pts in sorted(by_speed.items()):
-                    peak = max((abs(r) for s, r in pts if a <= s <= b), default=0.0)
-                    if peak > float(limit):
-                        over.append(v)
+                peaks = {v: max((abs(r) for s, r in pts if a <= s <= b), default=None)
+                         for v, pts in sorted(by_speed.items())}
+                if None in peaks.values():  # no samples of the region at some speed: no verdict
+                    parts.append(f"{reg}: no steer-rate samples")
+                    continue
+                over = [v for v, peak in peaks.items() if peak > float(limit)]
                 first = min(over) if over else None
                 n += 1
                 ok += first is not None and first > 22.0 and all(v in over for v in by_speed if v > 22.0)
@@ -195,7 +196,10 @@ def findings(sw, extra):
             txt += "; resets in H at this speed (times not comparable): " + ", ".join(
                 f"{m} ×{n}" for m, n in rs.items() if n)
         inc = top[3]
-        v = "supported" if 12.5 <= inc <= 50 else ("partly" if inc > 0 else "not supported")
+        if not np.isfinite(inc):
+            v = "n/a"  # no smith-lookahead time in H: nothing to compare
+        else:
+            v = "supported" if 12.5 <= inc <= 50 else ("partly" if inc > 0 else "not supported")
         add("H: SRPT takes longer (paper: +25 % at 26 km/h vs Smith)", txt, v)
     else:
         add("H: SRPT takes longer (paper: +25 % at 26 km/h vs Smith)",

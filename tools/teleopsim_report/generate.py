@@ -1,19 +1,62 @@
-"""The report: all figures, the findings and the tables, written to SWEEP/report."""
+"""The report: all figures, the findings and the tables, written to SWEEP/report all or not at all.
+
+The inputs are validated before anything is drawn (Sweep), and the outputs are drawn into a
+temporary directory beside them and moved into SWEEP/report only once every one is written, so a
+failure leaves the previous report, or none, never a mix.
+"""
 
 import os
+import shutil
+import tempfile
 
 from .delay import TAU1, collect_transit, fig_delay_hist, fig_delay_scale, ks_truncated, truncated_gev_mean
 from .doc import Doc
 from .figures_results import fig_bars, fig_completion, fig_speed, fig_traversed
 from .figures_track import fig_steer_rate, fig_track, fig_tuning
 from .findings import findings
+from .inputs import InputError
 from .stats import MODES, SMITH, fmt_ci, fnum
 from .sweep import Sweep
 
-def generate(root):
+FIGURES = ["06_trajectory.png", "03_2lookAheadK1K2.png", "04_kStanley.png", "10_steerRateRequirement.png",
+           "08_crossTrackError3dBars.png", "11_completionTime.png", "06_trajectoryTraversed.png",
+           "09_speedSteerModulations.png", "delay_histogram.png", "delay_scale.png"]
+DOCUMENTS = ["report.md", "report.html"]
+
+
+def generate(root: str) -> tuple[list[str], list[tuple[str, str]], list[tuple]]:
+    """Write SWEEP/report; InputError (nothing written) if an input is invalid."""
     sw = Sweep(root)
-    os.makedirs(sw.report, exist_ok=True)
-    written, skipped, figs, extra = [], [], [], {}
+    sw.out = tempfile.mkdtemp(prefix=".report-", dir=root)
+    try:
+        skipped, F = draw(sw)
+        written = publish(sw.out, sw.report)
+    finally:
+        shutil.rmtree(sw.out, ignore_errors=True)
+    for p in written:
+        print(f"report.py: wrote {p}")
+    for n, why in skipped:
+        print(f"report.py: skipped {n}: {why}")
+    return written, skipped, F
+
+
+def publish(tmp: str, report: str) -> list[str]:
+    """Move the outputs drawn in tmp into report (the html last), removing a previous report's
+    figures that this one did not draw, so report/ holds one report."""
+    os.makedirs(report, exist_ok=True)
+    drawn = [n for n in FIGURES + DOCUMENTS if os.path.exists(os.path.join(tmp, n))]
+    for n in FIGURES:
+        if n not in drawn and os.path.exists(os.path.join(report, n)):
+            os.remove(os.path.join(report, n))
+    for n in drawn:
+        os.replace(os.path.join(tmp, n), os.path.join(report, n))
+    return [os.path.join(report, n) for n in drawn]
+
+
+def draw(sw: Sweep) -> tuple[list[tuple[str, str]], list[tuple]]:
+    """Every figure whose inputs are there, the findings and the document, into sw.out."""
+    root = sw.root
+    skipped, figs, extra = [], [], {}
 
     def attempt(name, needs, fn):
         if needs is not True:
@@ -21,11 +64,11 @@ def generate(root):
             return None
         try:
             res = fn()
-        except Exception as ex:  # a broken input must not cost the rest of the report
+        except InputError:  # an invalid input stops the whole report
+            raise
+        except Exception as ex:  # a figure's own failure must not cost the rest of the report
             skipped.append((name, f"failed: {type(ex).__name__}: {ex}"))
             return None
-        path = res[0] if isinstance(res, tuple) else res
-        written.append(path)
         return res
 
     def need(cond, why):
@@ -41,15 +84,14 @@ def generate(root):
                      "are highlighted instead."))
     for driver, name, label in (("lookahead", "03_2lookAheadK1K2.png", "fig:03_2lookAheadK1K2"),
                                 ("stanley", "04_kStanley.png", "fig:04_kStanley")):
-        p = os.path.join(sw.tuning_dir, f"tuning_{driver}.csv")
-        r = attempt(name, need(os.path.exists(p), f"report/tuning/tuning_{driver}.csv missing"),
+        r = attempt(name, need(driver in sw.tuning, f"report/tuning/tuning_{driver}.csv missing"),
                     lambda d=driver, n=name: fig_tuning(sw, d, n))
         if r:
             chosen = ", ".join(f"{v:g} km/h: {g:.3g}" for v, (g, e) in sorted(r[1].items()))
             figs.append((name, f"Tuning curve of the {driver} driver, RMS error in region A vs gain per "
                          f"speed, no delay; chosen minima {chosen} ({label})."))
     r = attempt("10_steerRateRequirement.png",
-                need(os.path.exists(os.path.join(sw.track_dir, "steer_rate.csv")), "report/track/steer_rate.csv missing"),
+                need(sw.steer_rate is not None, "report/track/steer_rate.csv missing"),
                 lambda: fig_steer_rate(sw))
     if r:
         extra["steer_rate"] = (r[1], r[2])
@@ -159,15 +201,8 @@ def generate(root):
     else:
         doc.p("No run was reset.")
 
-    md = os.path.join(sw.report, "report.md")
-    with open(md, "w") as f:
+    with open(os.path.join(sw.out, "report.md"), "w") as f:
         f.write(doc.markdown())
-    htmlp = os.path.join(sw.report, "report.html")
-    with open(htmlp, "w") as f:
+    with open(os.path.join(sw.out, "report.html"), "w") as f:
         f.write(doc.html("teleopsim reproduction report"))
-    written += [md, htmlp]
-    for p in written:
-        print(f"report.py: wrote {p}")
-    for n, why in skipped:
-        print(f"report.py: skipped {n}: {why}")
-    return written, skipped, F
+    return skipped, F

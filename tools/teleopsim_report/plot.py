@@ -10,7 +10,7 @@ DPI = 120
 
 
 def save(fig, sw, name):
-    path = os.path.join(sw.report, name)
+    path = os.path.join(sw.out, name)
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
     return path
@@ -31,7 +31,7 @@ def draw_track(ax, sw, lw=1.0, color="0.6", mu_colors=False):
     if mu_colors:
         pts = np.column_stack([c["x"], c["y"]])
         segs = np.stack([pts[:-1], pts[1:]], axis=1)
-        mu = c["mu"] if c["mu"] is not None else np.ones(len(pts))
+        mu = c["mu"]
         lc = LineCollection(segs, cmap="viridis", norm=plt.Normalize(0.2, 1.0), linewidths=lw)
         lc.set_array(0.5 * (mu[:-1] + mu[1:]))
         ax.add_collection(lc)
@@ -42,8 +42,6 @@ def draw_track(ax, sw, lw=1.0, color="0.6", mu_colors=False):
 
 def region_points(sw, name):
     c = sw.centerline
-    if c["region"] is None:
-        return None
     mask = c["region"] == name
     if not mask.any():
         return None

@@ -1,106 +1,79 @@
-"""Reading a sweep's CSVs: summary, delay scale, run timeseries and the track export."""
+"""A sweep directory's inputs, all validated when it is opened (timeseries when first read).
 
-import csv
-import json
+summary.csv is required; delay_scale.csv, runs/, report/track/ and report/tuning/ are optional
+(a figure without its inputs is skipped and named), but a file that is present must be valid:
+its problems raise InputError and the report writes nothing.
+"""
+
 import os
 
 import numpy as np
 
-from .stats import MODES, mean_ci, speed_key
+from .inputs import Problems
+from .runs import check_run, read_timeseries
+from .stats import MODES, mean_ci
+from .summary import cell_name, cell_of, read_delay_scale, read_summary
+from .track_files import read_centerline, read_regions, read_steer_rate, read_track_json, read_tuning
 
-def read_csv_dicts(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
-
-
-def to_float(x):
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return float("nan")
-
-
-def read_summary(path, with_scale=False):
-    rows = []
-    for r in read_csv_dicts(path):
-        try:
-            row = {
-                "mode": r["mode"].strip(), "speed": float(r["speed_kmh"]), "seed": int(float(r["seed"])),
-                "region": r["region"].strip(), "rms": to_float(r["rms_cte_m"]),
-                "max": to_float(r["max_cte_m"]), "time": to_float(r["time_s"]),
-                "vmean": to_float(r["mean_speed_mps"]),
-                "reset": str(r.get("reset", "0")).strip().lower() in ("1", "true", "yes"),
-            }
-            if with_scale:
-                row["scale"] = float(r["delay_scale"])
-        except (KeyError, ValueError):
-            continue
-        rows.append(row)
-    return rows
-
-
-def read_columns(path, columns, max_rows=None):
-    """Only the named columns of a (large) CSV as float arrays; NaN for empty/non-numeric cells,
-    None for a column that is absent."""
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        index = {name: i for i, name in enumerate(header)}
-        want = [(c, index.get(c)) for c in columns]
-        data = {c: [] for c in columns}
-        for n, row in enumerate(reader):
-            if max_rows is not None and n >= max_rows:
-                break
-            for c, i in want:
-                if i is None:
-                    continue
-                cell = row[i] if i < len(row) else ""
-                try:
-                    data[c].append(float(cell))
-                except ValueError:
-                    data[c].append(float("nan") if c != "region" else cell)
-    out = {}
-    for c, i in want:
-        if i is None:
-            out[c] = None
-        elif c == "region":
-            out[c] = np.asarray(data[c], dtype=object)
-        else:
-            out[c] = np.asarray(data[c], dtype=float)
-    return out
+DRIVERS = ("lookahead", "stanley")
 
 
 class Sweep:
-    def __init__(self, root):
+    """The validated inputs of a report; `out` is where the figures are drawn (set by generate)."""
+
+    def __init__(self, root: str):
         self.root = root
         self.report = os.path.join(root, "report")
-        self.rows = read_summary(os.path.join(root, "summary.csv"))
-        ds = os.path.join(root, "delay_scale.csv")
-        self.scale_rows = read_summary(ds, with_scale=True) if os.path.exists(ds) else None
-        present = {r["mode"] for r in self.rows}
-        self.modes = [m for m in MODES if m in present] + sorted(present - set(MODES))
-        self.speeds = sorted({r["speed"] for r in self.rows})
-        self.seeds = sorted({r["seed"] for r in self.rows})
-        self.regions = sorted({r["region"] for r in self.rows if r["region"] != "lap"})
-        self.index = {}
-        for r in self.rows:
-            self.index.setdefault((r["mode"], r["speed"], r["region"]), []).append(r)
+        self.out = self.report
         self.track_dir = os.path.join(self.report, "track")
         self.tuning_dir = os.path.join(self.report, "tuning")
-        self.track_json = None
+        problems = Problems()
+        present = os.path.exists
+        regions_csv = os.path.join(self.track_dir, "regions.csv")
+        bounds = read_regions(regions_csv, problems) if present(regions_csv) else None
         tj = os.path.join(self.track_dir, "track.json")
-        if os.path.exists(tj):
-            try:
-                with open(tj) as f:
-                    self.track_json = json.load(f)
-            except (OSError, ValueError):
-                self.track_json = None
-        self.centerline = None
+        self.track = read_track_json(tj, problems, bounds) if present(tj) else None
+        if bounds is None and self.track is not None and self.track["regions"]:
+            bounds = self.track["regions"]
+        self.bounds = bounds or {}
+        names = list(bounds) if bounds else None
         cl = os.path.join(self.track_dir, "centerline.csv")
-        if os.path.exists(cl):
-            c = read_columns(cl, ["s", "x", "y", "heading", "curvature", "region", "mu"])
-            if c["x"] is not None and c["x"].size > 1:
-                self.centerline = c
+        self.centerline = read_centerline(cl, problems, bounds) if present(cl) else None
+        sr = os.path.join(self.track_dir, "steer_rate.csv")
+        self.steer_rate = read_steer_rate(sr, problems, bounds) if present(sr) else None
+        self.tuning = {}
+        for d in DRIVERS:
+            p = os.path.join(self.tuning_dir, f"tuning_{d}.csv")
+            if present(p):
+                self.tuning[d] = read_tuning(p, problems)
+
+        summary = os.path.join(root, "summary.csv")
+        self.rows = read_summary(summary, problems, names)
+        ds = os.path.join(root, "delay_scale.csv")
+        self.scale_rows = read_delay_scale(ds, problems, names, self.rows, summary) if present(ds) else None
+        if self.rows is not None and os.path.isdir(os.path.join(root, "runs")):
+            self.check_runs(problems, summary, self.rows)
+            if self.scale_rows is not None:
+                self.check_runs(problems, ds, [r for r in self.scale_rows if r["scale"] != 1.0])
+        problems.check()
+
+        self.modes = [m for m in MODES if any(r["mode"] == m for r in self.rows)]
+        self.speeds = sorted({r["speed"] for r in self.rows})
+        self.seeds = sorted({r["seed"] for r in self.rows})
+        self.regions = names or sorted({r["region"] for r in self.rows} - {"lap"})
+        self.index: dict[tuple, list[dict]] = {}
+        for r in self.rows:
+            self.index.setdefault((r["mode"], r["speed"], r["region"]), []).append(r)
+
+    def check_runs(self, problems: Problems, csv_path: str, rows: list[dict]) -> None:
+        """Each cell's run directory, where there is one, against the cell's rows."""
+        cells: dict[tuple, dict[str, dict]] = {}
+        for r in rows:
+            cells.setdefault(cell_of(r), {})[r["region"]] = r
+        for cell, by_region in cells.items():
+            run = os.path.join(self.root, "runs", cell_name(cell))
+            if os.path.isdir(run):
+                check_run(run, problems, cell, by_region, csv_path)
 
     def cell(self, mode, speed, region, key="rms"):
         """(mean, ci, n) of a metric over seeds."""
@@ -117,38 +90,16 @@ class Sweep:
     def has(self, *modes):
         return all(m in self.modes for m in modes)
 
-    def run_dir(self, mode, speed, seed, scale=None):
-        name = f"{mode}_{speed_key(speed)}kmh_seed{seed}"
-        if scale is not None:
-            name += f"_ds{scale:g}"
-        return os.path.join(self.root, "runs", name)
-
-    def timeseries(self, mode, speed, seed, columns):
-        path = os.path.join(self.run_dir(mode, speed, seed), "timeseries.csv")
+    def timeseries(self, mode: str, speed: float, seed: int, columns: list[str]) -> dict[str, np.ndarray] | None:
+        """The named columns of a run's timeseries.csv, validated; None if the run has none."""
+        path = os.path.join(self.root, "runs", cell_name((mode, speed, seed)), "timeseries.csv")
         if not os.path.exists(path):
             return None
-        return read_columns(path, columns)
+        problems = Problems()
+        ts = read_timeseries(path, problems, columns)
+        problems.check()
+        return ts
 
     def region_bounds(self):
-        """{region: (s_start, s_end)} from track.json, track/regions.csv or a run's regions.csv."""
-        if self.track_json and isinstance(self.track_json.get("regions"), list):
-            out = {}
-            for r in self.track_json["regions"]:
-                name = r.get("name", r.get("region", r.get("id")))
-                if name is not None and "s_start" in r and "s_end" in r:
-                    out[str(name)] = (float(r["s_start"]), float(r["s_end"]))
-            if out:
-                return out
-        candidates = [os.path.join(self.track_dir, "regions.csv")]
-        runs = os.path.join(self.root, "runs")
-        if os.path.isdir(runs):
-            candidates += [os.path.join(runs, d, "regions.csv") for d in sorted(os.listdir(runs))[:3]]
-        for p in candidates:
-            if os.path.exists(p):
-                try:
-                    rows = read_csv_dicts(p)
-                    name = "region" if rows and "region" in rows[0] else "name"
-                    return {r[name]: (float(r["s_start"]), float(r["s_end"])) for r in rows}
-                except (KeyError, ValueError, OSError):
-                    continue
-        return {}
+        """{region: (s_start, s_end)} of the track export; empty without one."""
+        return self.bounds
