@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <set>
 #include <sstream>
+
+#include "physics/input_file.h"
+#include "physics/names.h"
 
 namespace teleopsim::physics {
 namespace {
@@ -15,16 +17,25 @@ namespace {
 constexpr double kCurvatureJumpTolerance = 1e-6;  // 1/m; files round 1/R to ~10 digits
 constexpr double kMaxMu = 1.5;
 constexpr double kMaxConeOffset = 20.0;  // m
+// Size limits, so that a wrong file fails with a message instead of exhausting memory: the
+// centreline holds a sample per <= track.sample_spacing_m (down to 5 mm), so 5 km is up to 1e6
+// samples (~0.4 GB); the paper's track is 438 m and 1000 segments, 64 regions and 1000 cones per
+// segment are far more than any track needs.
+constexpr double kMaxTrackLength_m = 5000.0;
+constexpr std::size_t kMaxSegments = 1000;
+constexpr std::size_t kMaxRegions = 64;
+constexpr std::size_t kMaxConesPerSegment = 1000;
 
 // Collects the context of a message: "FILE: segment 3 (region B): ".
 class Where {
  public:
-  explicit Where(const std::filesystem::path& file) : prefix_(file.string() + ": ") {}
+  explicit Where(const std::filesystem::path& file)
+      : prefix_(Printable(file.string(), 200) + ": ") {}
   Where Segment(int index_1based, const std::string& region) const {
     Where w = *this;
     w.prefix_ += "segment " + std::to_string(index_1based);
     if (!region.empty())
-      w.prefix_ += " (region " + region + ")";
+      w.prefix_ += " (region " + Printable(region, 24) + ")";
     w.prefix_ += ": ";
     return w;
   }
@@ -50,7 +61,7 @@ void RejectUnknownKeys(const toml::table& table, const std::set<std::string>& al
       std::string list;
       for (const auto& a : allowed)
         list += (list.empty() ? "" : ", ") + a;
-      where.Fail("unknown " + Quote(key.str()) + " (allowed: " + list + ")");
+      where.Fail("unknown " + Quote(Printable(key.str())) + " (allowed: " + list + ")");
     }
   }
 }
@@ -109,7 +120,7 @@ GustDef ParseGust(const toml::node& node, double segment_length, const Where& wh
   } else if (from == "right") {
     g.from_side = -1;
   } else {
-    where.Fail("key 'from' must be \"left\" or \"right\", got \"" + from + "\"");
+    where.Fail("key 'from' must be \"left\" or \"right\", got \"" + Printable(from) + "\"");
   }
   if (!(g.length_m > 0.0))
     where.Fail("key 'length_m' must be > 0");
@@ -126,6 +137,10 @@ std::vector<ConeDef> ParseCones(const toml::node& node, double segment_length, c
   const toml::array* array = node.as_array();
   if (array == nullptr)
     where.Fail("key 'cones' must be an array of {s_m, offset_m} tables");
+  if (array->size() > kMaxConesPerSegment) {
+    where.Fail("key 'cones' has " + std::to_string(array->size()) + " cones (allowed: at most " +
+               std::to_string(kMaxConesPerSegment) + " per segment)");
+  }
   std::vector<ConeDef> cones;
   for (std::size_t i = 0; i < array->size(); ++i) {
     const Where w = where.Sub("cone " + std::to_string(i + 1));
@@ -153,9 +168,9 @@ SegmentDef ParseSegment(const toml::table& t, const TrackDef& track, const Where
   seg.region = RequireString(t, "region", where);
   const std::string type = RequireString(t, "type", where);
   seg.length_m = RequireNumber(t, "length_m", where);
-  if (!(seg.length_m > 0.0)) {
+  if (!(seg.length_m > 0.0 && seg.length_m <= kMaxTrackLength_m)) {
     std::ostringstream msg;
-    msg << "key 'length_m' must be > 0, got " << seg.length_m;
+    msg << "key 'length_m' must be in (0, " << kMaxTrackLength_m << "] m, got " << seg.length_m;
     where.Fail(msg.str());
   }
   auto forbid = [&](std::initializer_list<std::string_view> keys) {
@@ -179,7 +194,8 @@ SegmentDef ParseSegment(const toml::table& t, const TrackDef& track, const Where
     seg.curvature_start = RequireNumber(t, "curvature_start", where);
     seg.curvature_end = RequireNumber(t, "curvature_end", where);
   } else {
-    where.Fail("key 'type' must be \"straight\", \"clothoid\" or \"arc\", got \"" + type + "\"");
+    where.Fail("key 'type' must be \"straight\", \"clothoid\" or \"arc\", got \"" +
+               Printable(type) + "\"");
   }
   seg.mu = OptionalNumber(t, "mu", track.mu_base, where);
   CheckMu(seg.mu, "mu", where);
@@ -197,12 +213,12 @@ void CheckRegions(const TrackDef& track, const Where& where) {
     const Where w = where.Segment(static_cast<int>(i + 1), r);
     auto it = std::find(track.regions.begin(), track.regions.end(), r);
     if (it == track.regions.end())
-      w.Fail("unknown region '" + r + "' (not in 'regions')");
+      w.Fail("unknown region '" + Printable(r) + "' (not in 'regions')");
     const auto index = static_cast<std::size_t>(it - track.regions.begin());
     if (next > 0 && index == next - 1)
       continue;
     if (index != next) {
-      w.Fail("region '" + r + "' out of order: expected '" +
+      w.Fail("region '" + Printable(r) + "' out of order: expected '" +
              (next < track.regions.size() ? track.regions[next] : track.regions.back()) + "'");
     }
     ++next;
@@ -239,13 +255,15 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
   } catch (const toml::parse_error& e) {
     std::ostringstream msg;
     msg << "line " << e.source().begin.line << ", column " << e.source().begin.column << ": "
-        << e.description();
+        << Printable(e.description(), 200);
     where.Fail(msg.str());
   }
   RejectUnknownKeys(root, {"name", "width_m", "mu_base", "regions", "start", "segment"}, where);
   TrackDef track;
   track.source = source;
   track.name = RequireString(root, "name", where);
+  if (const auto problem = NameProblem(track.name))
+    where.Fail("key 'name' " + *problem);
   track.width_m = RequireNumber(root, "width_m", where);
   if (!(track.width_m > 0.0 && track.width_m <= 50.0)) {
     where.Fail("key 'width_m' must be in (0, 50] m");
@@ -257,10 +275,16 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
   if (regions == nullptr || regions->empty()) {
     where.Fail("key 'regions' must be a non-empty array of names");
   }
+  if (regions->size() > kMaxRegions) {
+    where.Fail("key 'regions' has " + std::to_string(regions->size()) +
+               " names (allowed: at most " + std::to_string(kMaxRegions) + ")");
+  }
   for (const toml::node& r : *regions) {
     auto name = r.value<std::string>();
-    if (!name || name->empty())
-      where.Fail("key 'regions' must hold non-empty strings");
+    if (!name || !r.is_string())
+      where.Fail("key 'regions' must hold strings");
+    if (const auto problem = NameProblem(*name))
+      where.Fail("key 'regions': each name " + *problem);
     if (std::find(track.regions.begin(), track.regions.end(), *name) != track.regions.end()) {
       where.Fail("key 'regions' names '" + *name + "' twice");
     }
@@ -281,11 +305,24 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
   if (segments == nullptr || segments->empty()) {
     where.Fail("no segments: add [[segment]] tables");
   }
+  if (segments->size() > kMaxSegments) {
+    where.Fail("key 'segment' has " + std::to_string(segments->size()) +
+               " segments (allowed: at most " + std::to_string(kMaxSegments) + ")");
+  }
   for (std::size_t i = 0; i < segments->size(); ++i) {
     const int index = static_cast<int>(i + 1);
     const toml::table& t =
         RequireTable((*segments)[i], "each [[segment]]", where.Segment(index, ""));
     track.segments.push_back(ParseSegment(t, track, where, index));
+  }
+  double length_m = 0.0;
+  for (const SegmentDef& seg : track.segments)
+    length_m += seg.length_m;
+  if (length_m > kMaxTrackLength_m) {
+    std::ostringstream msg;
+    msg << "the segments' 'length_m' add up to " << length_m << " m (allowed: at most "
+        << kMaxTrackLength_m << " m)";
+    where.Fail(msg.str());
   }
   CheckRegions(track, where);
   CheckCurvatureContinuity(track, where);
@@ -293,12 +330,13 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
 }
 
 TrackDef LoadTrackDef(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw TrackError(file.string() + ": cannot open track file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseTrackDef(text.str(), file);
+  std::string text;
+  try {
+    text = ReadInputFile(file, "track file");
+  } catch (const InputFileError& e) {
+    throw TrackError(e.what());
+  }
+  return ParseTrackDef(text, file);
 }
 
 }  // namespace teleopsim::physics

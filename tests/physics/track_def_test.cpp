@@ -35,6 +35,15 @@ struct BadFile {
   const char* expected;  // substring of the message after "<file>: "
 };
 
+// `n` short straights of region A, then one of region B
+std::string ManySegments(int n) {
+  std::string toml;
+  for (int i = 0; i < n; ++i)
+    toml += "[[segment]]\nregion = \"" + std::string(i + 1 < n ? "A" : "B") +
+            "\"\ntype = \"straight\"\nlength_m = 1.0\n";
+  return toml;
+}
+
 std::vector<BadFile> BadFiles() {
   const std::string h = kHeader;
   return {
@@ -43,9 +52,9 @@ std::vector<BadFile> BadFiles() {
        h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 1.0\nlenght_m = 2.0\n",
        "segment 1 (region A): unknown key 'lenght_m'"},
       {"negative_length", h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = -5.0\n",
-       "segment 1 (region A): key 'length_m' must be > 0, got -5"},
+       "segment 1 (region A): key 'length_m' must be in (0, 5000] m, got -5"},
       {"zero_length", h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 0\n",
-       "segment 1 (region A): key 'length_m' must be > 0, got 0"},
+       "segment 1 (region A): key 'length_m' must be in (0, 5000] m, got 0"},
       {"missing_length", h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\n",
        "segment 1 (region A): missing key 'length_m'"},
       {"curvature_jump",
@@ -98,6 +107,24 @@ std::vector<BadFile> BadFiles() {
       {"no_segments", h, "no segments"},
       {"duplicate_region", "name = \"t\"\nwidth_m = 4.0\nregions = [\"A\", \"A\"]\n",
        "key 'regions' names 'A' twice"},
+      // names go unquoted into CSV files: one with a comma would shift every later column
+      {"comma_in_region", "name = \"t\"\nwidth_m = 4.0\nregions = [\"a,b\"]\n",
+       "key 'regions': each name must be 1-64 characters of A-Z a-z 0-9 _ . + - and inner spaces, "
+       "got 'a,b' (',' at character 2)"},
+      {"control_byte_in_name", "name = \"t\\u0001x\"\nwidth_m = 4.0\nregions = [\"A\"]\n",
+       "key 'name' must be 1-64 characters of A-Z a-z 0-9 _ . + - and inner spaces, got "
+       "'t\\x01x' ('\\x01' at character 2)"},
+      {"quote_in_region", "name = \"t\"\nwidth_m = 4.0\nregions = [\"\\\"A\"]\n",
+       "'\"' at character 1"},
+      // sizes: a centreline sample per 5 mm at most, so the length bounds the memory
+      {"huge_segment", h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 1e12\n",
+       "segment 1 (region A): key 'length_m' must be in (0, 5000] m, got 1e+12"},
+      {"long_track",
+       h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 3000\n"
+           "[[segment]]\nregion = \"B\"\ntype = \"straight\"\nlength_m = 3000\n",
+       "the segments' 'length_m' add up to 6000 m (allowed: at most 5000 m)"},
+      {"many_segments", h + ManySegments(1001),
+       "key 'segment' has 1001 segments (allowed: at most 1000)"},
   };
 }
 
@@ -122,8 +149,26 @@ TEST(TrackDef, EachBadFileGetsItsMessage) {
   }
 }
 
-TEST(TrackDef, MissingFileIsAnError) {
-  EXPECT_THROW(LoadTrackDef("/nonexistent/track.toml"), TrackError);
+TEST(TrackDef, UnreadableFilesSayWhy) {
+  try {
+    LoadTrackDef("/nonexistent/track.toml");
+    ADD_FAILURE() << "a missing file loaded";
+  } catch (const TrackError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/track.toml: cannot open track file: No such file or directory");
+  }
+  // a directory, not "missing key 'name'" from reading it as an empty file
+  try {
+    LoadTrackDef(kAssets / "tracks");
+    ADD_FAILURE() << "a directory loaded";
+  } catch (const TrackError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (kAssets / "tracks").string() + ": is a directory, not a track file");
+  }
+}
+
+TEST(TrackDef, ThousandSegmentsLoad) {
+  EXPECT_EQ(ParseTrackDef(std::string(kHeader) + ManySegments(1000), "t").segments.size(), 1000u);
 }
 
 TEST(TrackDef, GoodFileDefaultsAndValues) {
