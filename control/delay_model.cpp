@@ -2,10 +2,12 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "physics/input_file.h"
 
 namespace teleopsim::control {
 namespace {
@@ -121,10 +123,7 @@ double GevDensity(const DelayModelConfig& config, double x) {
 }
 
 std::vector<double> LoadDelayTrace(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
-    throw std::runtime_error(file.string() + ": cannot open delay trace");
-  }
+  std::istringstream in(physics::ReadInputFile(file, "delay trace"));
   std::vector<double> delays;
   std::string line;
   for (int line_number = 1; std::getline(in, line); ++line_number) {
@@ -133,19 +132,23 @@ std::vector<double> LoadDelayTrace(const std::filesystem::path& file) {
     if (text.empty() || (delays.empty() && text == "delay_s")) {
       continue;
     }
-    const std::string where = file.string() + ":" + std::to_string(line_number) + ": ";
+    const std::string where =
+        physics::Printable(file.string(), 200) + ":" + std::to_string(line_number) + ": ";
     double delay = 0.0;
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), delay);
     if (error != std::errc() || end != text.data() + text.size()) {
-      throw std::runtime_error(where + "not a delay in seconds: '" + std::string(text) + "'");
+      throw std::runtime_error(where + "not a delay in seconds: '" + physics::Printable(text) +
+                               "'");
     }
     if (!std::isfinite(delay) || delay < 0.0) {
-      throw std::runtime_error(where + "delay must be finite and >= 0 s, got " + std::string(text));
+      throw std::runtime_error(where + "delay must be finite and >= 0 s, got " +
+                               physics::Printable(text));
     }
     delays.push_back(delay);
   }
   if (delays.empty()) {
-    throw std::runtime_error(file.string() + ": delay trace has no delays");
+    throw std::runtime_error(physics::Printable(file.string(), 200) +
+                             ": delay trace has no delays");
   }
   return delays;
 }
@@ -164,9 +167,10 @@ DelayModel::DelayModel(const DelayModelConfig& config, std::uint64_t seed)
       break;
     case DelayKind::kTrace:
       ValidateCommon(config_);
-      trace_ = LoadDelayTrace(config_.trace_file);
+      if (config_.trace.empty())
+        Invalid("kind trace needs the delays of its trace (LoadDelayTrace)");
       // the seed picks where replay starts so that runs differ while each stays reproducible
-      trace_next_ = static_cast<std::size_t>(delay_rng_() % trace_.size());
+      trace_next_ = static_cast<std::size_t>(delay_rng_() % config_.trace.size());
       break;
   }
 }
@@ -181,8 +185,8 @@ double DelayModel::Sample() {
       delay = DrawGev();
       break;
     case DelayKind::kTrace:
-      delay = trace_[trace_next_];
-      trace_next_ = (trace_next_ + 1) % trace_.size();
+      delay = config_.trace[trace_next_];
+      trace_next_ = (trace_next_ + 1) % config_.trace.size();
       break;
   }
   return config_.scale * delay;

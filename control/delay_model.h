@@ -20,8 +20,9 @@ struct DelayModelConfig {
   double mu_s = 0.200;        // kGev: location, s (paper 0.200)
   double sigma_s = 0.009;     // kGev: scale, s (paper 0.009)
   double truncate_s = 0.300;  // kGev: draws above are redrawn, s (paper range ends at 0.300)
-  std::filesystem::path
-      trace_file;                 // kTrace: one delay per line, s ('#' comments, `delay_s` header)
+  // kTrace: the delays, s, replayed in order; read once (LoadDelayTrace) by whoever builds the
+  // config, so a model made twice (validation, then the run) never reads its file twice
+  std::vector<double> trace;
   double loss_probability = 0.0;  // each message independently dropped, [0, 1] (0 typ)
   double scale = 1.0;  // multiplies every delay, truncation included, > 0 (1 typ; 0.5-2 in sweeps)
 
@@ -42,7 +43,8 @@ double GevDensity(const DelayModelConfig& config, double x);
 
 // Reads a delay trace: one delay in s per line; blank lines, '#' comments and one `delay_s` header
 // before the first delay are skipped. Throws std::runtime_error "<file>:<line>: ..." for a
-// non-numeric, non-finite or negative delay, and "<file>: ..." if it cannot be opened or is empty.
+// non-numeric, non-finite or negative delay, and "<file>: ..." if it cannot be read (with the
+// errno text), is larger than physics::kMaxInputBytes or is empty.
 std::vector<double> LoadDelayTrace(const std::filesystem::path& file);
 
 // Draws per-message delays and losses; holds no time of its own.
@@ -55,7 +57,7 @@ std::vector<double> LoadDelayTrace(const std::filesystem::path& file);
 // std::log and std::pow come from the C library).
 class DelayModel {
  public:
-  // Throws std::invalid_argument for an unusable config, std::runtime_error for a bad trace file.
+  // Throws std::invalid_argument for an unusable config (kTrace with an empty trace included).
   DelayModel(const DelayModelConfig& config, std::uint64_t seed);
 
   double Sample();
@@ -69,7 +71,6 @@ class DelayModel {
   DelayModelConfig config_;
   std::mt19937_64 delay_rng_;
   std::mt19937_64 loss_rng_;
-  std::vector<double> trace_;   // kTrace: the file's delays, unscaled, s
   std::size_t trace_next_ = 0;  // index of the next trace delay to replay
 };
 

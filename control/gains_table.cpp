@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "physics/input_file.h"
+
 namespace teleopsim::control {
 namespace {
 
@@ -46,18 +48,19 @@ GainsTable::GainsTable(std::string driver, std::string gain, std::vector<double>
 }
 
 GainsTable GainsTable::Load(const std::filesystem::path& file) {
-  const std::string where = file.string();
+  const std::string where = physics::Printable(file.string(), 200);
+  const std::string text = physics::ReadInputFile(file, "gains file");
   toml::table root;
   try {
-    root = toml::parse_file(where);
+    root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw std::runtime_error(where + ": line " + std::to_string(e.source().begin.line) + ": " +
-                             std::string(e.description()));
+                             physics::Printable(e.description(), 200));
   }
   for (const auto& [key, value] : root) {
     const std::string k(key.str());
     if (k != "driver" && k != "gain" && k != "speeds_kmh" && k != "gains") {
-      throw std::runtime_error(where + ": unknown key '" + k + "'");
+      throw std::runtime_error(where + ": unknown key '" + physics::Printable(k) + "'");
     }
   }
   const auto driver = root["driver"].value<std::string>();

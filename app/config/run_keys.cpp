@@ -1,10 +1,14 @@
 #include "app/config/run_keys.h"
 
+#include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/config/config_keys.h"
 #include "app/config/data_dir.h"
 #include "app/config/float_keys.h"
+#include "control/delay_model.h"
 
 namespace teleopsim::app {
 namespace {
@@ -169,10 +173,12 @@ void AddRunKeys(ConfigSchema& schema) {
   schema.Add({.name = "driver.lookahead.gains_file",
               .type = ConfigType::kPath,
               .default_value = (AssetDir() / "gains/lookahead.toml").string(),
+              .required = true,
               .help = "k1 per speed, tuned on region A (teleopsim tune)"});
   schema.Add({.name = "driver.stanley.gains_file",
               .type = ConfigType::kPath,
               .default_value = (AssetDir() / "gains/stanley.toml").string(),
+              .required = true,
               .help = "k per speed, tuned on region A (teleopsim tune)"});
   schema.Add({.name = "smith.model_dt_s",
               .type = ConfigType::kFloat,
@@ -207,6 +213,25 @@ void AddRunKeys(ConfigSchema& schema) {
   AddFloatKeys(schema, "nmpc.", d.srpt.estimator, kEstimatorFloats);
 }
 
+namespace {
+
+// The delays of a link's trace file, read here once for every model made from the settings.
+std::vector<double> ReadTrace(const Config& config, const std::string& link) {
+  const std::string key = link + "trace_file";
+  const std::filesystem::path file = config.GetPath(key);
+  if (file.empty()) {
+    throw ConfigError("key '" + key + "' is required for " + link +
+                      "kind = trace: a file with one delay in s per line");
+  }
+  try {
+    return control::LoadDelayTrace(file);
+  } catch (const std::runtime_error& e) {
+    throw ConfigError("key '" + key + "': " + e.what());
+  }
+}
+
+}  // namespace
+
 RunSettings RunSettingsFrom(const Config& config) {
   RunSettings s;
   s.mode = *FindMode(config.GetString("run.mode"));
@@ -222,7 +247,8 @@ RunSettings RunSettingsFrom(const Config& config) {
                 : kind == "trace" ? control::DelayKind::kTrace
                                   : control::DelayKind::kConstant;
     ReadFloatKeys(config, link, out, kDelayFloats);
-    out->trace_file = config.GetPath(std::string(link) + "trace_file");
+    if (out->kind == control::DelayKind::kTrace)
+      out->trace = ReadTrace(config, link);
   }
   s.lookahead_gains = config.GetPath("driver.lookahead.gains_file");
   s.stanley_gains = config.GetPath("driver.stanley.gains_file");

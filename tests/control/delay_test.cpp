@@ -59,7 +59,7 @@ double BinomialTolerance(double p, int n) {
 DelayModelConfig Trace(const std::filesystem::path& file) {
   DelayModelConfig config;
   config.kind = DelayKind::kTrace;
-  config.trace_file = file;
+  config.trace = LoadDelayTrace(file);
   return config;
 }
 
@@ -294,7 +294,8 @@ TEST_F(DelayTraceFile, BadFilesNameFileAndLine) {
     LoadDelayTrace(missing);
     ADD_FAILURE() << "missing file loaded";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), missing.string() + ": cannot open delay trace");
+    EXPECT_EQ(std::string(e.what()),
+              missing.string() + ": cannot open delay trace: No such file or directory");
   }
 }
 
