@@ -4,6 +4,7 @@ add_library(teleopsim_cli STATIC
   cli.cpp
   compare_command.cpp
   config_command.cpp
+  flag_checks.cpp
   maneuver_command.cpp
   process_pool.cpp
   progress.cpp

@@ -15,19 +15,14 @@ namespace teleopsim::app {
 namespace {
 
 struct ManeuverOptions {
-  ConfigOptions config;
+  ConfigOptions config;  // with --vehicle
   std::string name;
-  std::string vehicle_file;
   std::filesystem::path out;
 };
 
 // `teleopsim maneuver NAME`: one vehicle validation maneuver.
 int Maneuver(const ManeuverOptions& o) {
-  const ConfigSchema schema = BuildSchema();
-  std::vector<std::string> flag_sets;
-  if (!o.vehicle_file.empty())
-    flag_sets.push_back("vehicle.file=" + o.vehicle_file);
-  const Config config = o.config.Resolve(schema, flag_sets);
+  const Config config = o.config.Resolve(BuildSchema());
   const physics::VehicleParams vehicle = VehicleParamsFrom(config);
   const ManeuverOutput result = RunManeuver(o.name, vehicle, ManeuverSettingsFrom(config));
   WriteFileAtomic(o.out / "timeseries.csv", result.timeseries_csv);
@@ -48,8 +43,8 @@ CommandRunner AddManeuverCommand(CLI::App& app) {
       ->required()
       ->check(CLI::IsMember(ManeuverNames()));
   options->config.AddTo(*cmd);
-  cmd->add_option("--vehicle", options->vehicle_file,
-                  "vehicle file (same as --set vehicle.file=FILE)");
+  options->config.AddKeyFlag(*cmd, "--vehicle", "vehicle.file",
+                             "vehicle file (same as --set vehicle.file=FILE)");
   cmd->add_option("--out", options->out, "output directory")->required();
   return [cmd, options] { return *cmd ? Maneuver(*options) : -1; };
 }

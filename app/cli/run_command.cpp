@@ -1,4 +1,3 @@
-#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -20,12 +19,7 @@ namespace {
 constexpr const char* kDefaultRealtimeDeadline_ms = "20";
 
 struct RunOptions {
-  ConfigOptions config;
-  std::string mode;
-  double speed_kmh = std::nan("");  // unset
-  long long seed = -1;
-  std::string track_file;
-  std::string vehicle_file;
+  ConfigOptions config;  // with --mode, --speed, --seed, --track and --vehicle
   std::filesystem::path out;
   bool profile = false;
   std::filesystem::path human_input;
@@ -34,22 +28,15 @@ struct RunOptions {
 };
 
 int Run(const RunOptions& o) {
+  const ConfigSchema schema = BuildSchema();
   std::vector<std::string> flags;
-  if (!o.mode.empty())
-    flags.push_back("run.mode=" + o.mode);
-  if (!std::isnan(o.speed_kmh))
-    flags.push_back("run.speed_kmh=" + std::to_string(o.speed_kmh));
-  if (o.seed >= 0)
-    flags.push_back("run.seed=" + std::to_string(o.seed));
-  if (!o.track_file.empty())
-    flags.push_back("track.file=" + o.track_file);
-  if (!o.vehicle_file.empty())
-    flags.push_back("vehicle.file=" + o.vehicle_file);
-  if (o.realtime_ms)
-    flags.push_back(std::string("nmpc.realtime_deadline_ms=") +
-                    (o.realtime_ms->empty() ? kDefaultRealtimeDeadline_ms : *o.realtime_ms));
+  if (o.realtime_ms) {
+    flags.push_back(
+        FlagAssignment(schema, "--realtime", "nmpc.realtime_deadline_ms",
+                       o.realtime_ms->empty() ? kDefaultRealtimeDeadline_ms : *o.realtime_ms));
+  }
   // everything is checked before any work starts
-  const Config config = o.config.Resolve(BuildSchema(), flags);
+  const Config config = o.config.Resolve(schema, flags);
   const RunSetup setup = PrepareRun(config);
   const RunSettings& settings = setup.settings;
   const physics::VehicleParams& vehicle = setup.vehicle;
@@ -111,12 +98,14 @@ int Run(const RunOptions& o) {
 CommandRunner AddRunCommand(CLI::App& app) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "one closed-loop run of a mode over the track");
-  cmd->add_option("--mode", options->mode, "teleoperation mode: " + ModeNames());
-  cmd->add_option("--speed", options->speed_kmh, "V_ref, km/h (0, 60]");
-  cmd->add_option("--seed", options->seed, "seed of the network delays");
+  options->config.AddKeyFlag(*cmd, "--mode", "run.mode", "teleoperation mode: " + ModeNames());
+  options->config.AddKeyFlag(*cmd, "--speed", "run.speed_kmh", "V_ref, km/h (0, 60]");
+  options->config.AddKeyFlag(*cmd, "--seed", "run.seed", "seed of the network delays");
   options->config.AddTo(*cmd);
-  cmd->add_option("--track", options->track_file, "track file (same as --set track.file=FILE)");
-  cmd->add_option("--vehicle", options->vehicle_file, "vehicle file (--set vehicle.file=FILE)");
+  options->config.AddKeyFlag(*cmd, "--track", "track.file",
+                             "track file (same as --set track.file=FILE)");
+  options->config.AddKeyFlag(*cmd, "--vehicle", "vehicle.file",
+                             "vehicle file (--set vehicle.file=FILE)");
   cmd->add_option("--out", options->out, "run directory")->required();
   cmd->add_option("--human-input", options->human_input,
                   "human modes: replay a recorded human_input.csv")

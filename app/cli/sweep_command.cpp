@@ -4,9 +4,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
 #include "app/cli/commands.h"
+#include "app/cli/flag_checks.h"
 #include "app/cli/process_pool.h"
 #include "app/cli/progress.h"
 #include "app/config/config_keys.h"
@@ -26,7 +26,7 @@ struct SweepOptions {
   std::vector<double> speeds_kmh = {14, 16, 18, 20, 22, 24, 26};
   int seeds = 1;
   std::vector<double> delay_scales;  // empty: the paper's delays only
-  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs = CoreCount();
   fs::path out;
 };
 
@@ -124,14 +124,12 @@ std::string SummaryCsv(const std::vector<Cell>& cells, bool delay_study) {
 int Sweep(const SweepOptions& o) {
   // everything is checked before any work starts
   const std::vector<ModeInfo> modes = ParseModes(o.modes);
-  for (double v : o.speeds_kmh) {
-    if (!(v > 0.0 && v <= 60.0))
-      throw std::runtime_error("--speeds: each must be in (0, 60] km/h");
-  }
+  CheckSpeeds(BuildSchema(), "--speeds", o.speeds_kmh);
   if (o.seeds < 1)
     throw std::runtime_error("--seeds must be >= 1");
-  if (o.jobs < 1)
-    throw std::runtime_error("--jobs must be >= 1");
+  CheckRunCount("--modes x --speeds x --seeds",
+                modes.size() * o.speeds_kmh.size() * static_cast<std::size_t>(o.seeds));
+  const int workers = WorkerCount(o.jobs);
   for (double scale : o.delay_scales) {
     if (!(scale >= 0.0 && scale <= 10.0)) {
       throw std::runtime_error("--delay-scale: each must be in [0, 10]");
@@ -176,8 +174,8 @@ int Sweep(const SweepOptions& o) {
                 std::to_string(c.seed),
                 "--out",
                 c.dir.string()};
-    const auto extra = o.config.AsArguments();
-    job.args.insert(job.args.end(), extra.begin(), extra.end());
+    // the resolved base, not --config again: a scenario on a pipe can be read only once
+    job.args.insert(job.args.end(), {"--config", (o.out / "config.resolved.toml").string()});
     if (c.delay_scale != 1.0) {
       const auto scaled = DelayScaleArguments(c.delay_scale);
       job.args.insert(job.args.end(), scaled.begin(), scaled.end());
@@ -188,9 +186,9 @@ int Sweep(const SweepOptions& o) {
     job_cell.push_back(i);
   }
   std::fprintf(stderr, "sweep: %zu runs, %zu done before, %d worker process(es)\n", cells.size(),
-               cells.size() - jobs.size(), o.jobs);
+               cells.size() - jobs.size(), workers);
   Progress progress("sweep", jobs.size());
-  const int failed = RunJobs(jobs, o.jobs, [&](std::size_t j, int code) {
+  const int failed = RunJobs(jobs, workers, [&](std::size_t j, int code) {
     progress.Step(jobs[j].label + (code == 0 ? "" : " FAILED (see run.log)"));
   });
   progress.Finish();

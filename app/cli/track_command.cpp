@@ -13,18 +13,13 @@ namespace teleopsim::app {
 namespace {
 
 struct TrackOptions {
-  ConfigOptions config;
-  std::string track_file;
+  ConfigOptions config;  // with --track
   std::filesystem::path out;
 };
 
 // `teleopsim track`: the track report of one track file.
 int Track(const TrackOptions& o) {
-  const ConfigSchema schema = BuildSchema();
-  std::vector<std::string> flag_sets;
-  if (!o.track_file.empty())
-    flag_sets.push_back("track.file=" + o.track_file);
-  const Config config = o.config.Resolve(schema, flag_sets);
+  const Config config = o.config.Resolve(BuildSchema());
   const physics::Track track =
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
   const TrackReport report = BuildTrackReport(track, SteerRateParamsFrom(config),
@@ -46,7 +41,8 @@ CommandRunner AddTrackCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "track", "write the track report: centreline, regions, steer-rate requirement");
   options->config.AddTo(*cmd);
-  cmd->add_option("--track", options->track_file, "track file (same as --set track.file=FILE)");
+  options->config.AddKeyFlag(*cmd, "--track", "track.file",
+                             "track file (same as --set track.file=FILE)");
   cmd->add_option("--out", options->out, "output directory")->required();
   return [cmd, options] { return *cmd ? Track(*options) : -1; };
 }

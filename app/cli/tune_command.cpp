@@ -1,8 +1,11 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 
 #include "app/cli/commands.h"
+#include "app/cli/flag_checks.h"
 #include "app/cli/progress.h"
 #include "app/config/config_keys.h"
 #include "app/config/config_options.h"
@@ -107,8 +110,16 @@ int TuneSrpt(const TuneOptions& o) {
 }
 
 int Tune(const TuneOptions& o) {
+  // everything is checked before any work starts
+  CheckSpeeds(BuildSchema(), "--speeds", o.speeds_kmh);
+  if (!std::is_sorted(o.speeds_kmh.begin(), o.speeds_kmh.end(), std::less_equal<>())) {
+    throw ConfigError("--speeds: must increase (the gains table is looked up by speed)");
+  }
   if (o.driver == "srpt")
     return TuneSrpt(o);
+  if (o.points < 3)
+    throw ConfigError("--points " + std::to_string(o.points) + ": must be at least 3");
+  CheckRunCount("--speeds x --points", o.speeds_kmh.size() * static_cast<std::size_t>(o.points));
   const Grid grid = GridFor(o.driver);
   const Config config = o.config.Resolve(BuildSchema(), {std::string("run.mode=") + grid.mode});
   RunSettings base = RunSettingsFrom(config);
@@ -116,8 +127,6 @@ int Tune(const TuneOptions& o) {
   const physics::Track track =
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m"));
   const std::string region = track.regions().front().name;
-  if (o.points < 3)
-    throw std::runtime_error("--points must be >= 3");
   RequireWritableDirectory(o.out);
   const fs::path gains_file = config.GetPath(grid.gains_key);
   RequireWritableDirectory(gains_file.parent_path());

@@ -3,13 +3,10 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 #include "app/config/config_text.h"
+#include "physics/input_file.h"
 
 namespace teleopsim::app {
 namespace {
@@ -286,23 +283,18 @@ std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const ConfigLa
                            "' is not a table of schema keys");
   }
   const fs::path& file = layer.file;
-  if (fs::is_directory(file)) {
-    throw ConfigError(file.string() + ": cannot read config file: is a directory");
-  }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    throw ConfigError(file.string() + ": cannot read config file: " + std::strerror(errno));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::optional<std::string> read;
+  if (!layer.text)
+    read = ConfigLayer::Read(file, layer.prefix).text;
+  const std::string& text = layer.text ? *layer.text : *read;
   toml::table root;
   try {
-    root = toml::parse(text.str(), file.string());
+    root = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     const auto& pos = e.source().begin;
-    throw ConfigError(file.string() + ": line " + std::to_string(pos.line) + ", column " +
-                      std::to_string(pos.column) +
-                      ": TOML syntax error: " + std::string(e.description()));
+    throw ConfigError(physics::Printable(file.string(), 200) + ": line " +
+                      std::to_string(pos.line) + ", column " + std::to_string(pos.column) +
+                      ": TOML syntax error: " + physics::Printable(e.description(), 200));
   }
   std::vector<FileEntry> entries;
   CollectEntries(schema, root, layer.prefix, layer.prefix, file, entries);
@@ -332,16 +324,9 @@ std::vector<Assignment> ReadFileLayer(const ConfigSchema& schema, const ConfigLa
 
 // ---- --set layer ----
 
-Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
-  const std::string where = "--set " + arg + ": ";
-  const auto eq = arg.find('=');
-  if (eq == std::string::npos) {
-    throw ConfigError(where + "expected key=value");
-  }
-  const std::string name(Trim(std::string_view(arg).substr(0, eq)));
-  if (name.empty()) {
-    throw ConfigError(where + "empty key, expected key=value");
-  }
+// `text` as the value of key `name`; `where` starts every message ("--set k=v: ").
+Assignment ParseAssignment(const ConfigSchema& schema, const std::string& name,
+                           std::string_view text, const std::string& where) {
   const ConfigKey* key = schema.Find(name);
   if (key == nullptr) {
     if (const ConfigKey* inside = FirstKeyInTable(schema, name)) {
@@ -350,7 +335,6 @@ Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
     }
     throw ConfigError(where + UnknownKeyMessage(schema, name));
   }
-  const std::string_view text = std::string_view(arg).substr(eq + 1);
   auto value = config_text::ParseValue(*key, text);
   if (!value) {
     throw ConfigError(where + "key '" + name + "' expects " + Expectation(*key) + ", got " +
@@ -362,7 +346,35 @@ Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
   return {key, std::move(*value)};
 }
 
+Assignment ParseSet(const ConfigSchema& schema, const std::string& arg) {
+  const std::string where = "--set " + physics::Printable(arg) + ": ";
+  const auto eq = arg.find('=');
+  if (eq == std::string::npos) {
+    throw ConfigError(where + "expected key=value");
+  }
+  const std::string name(Trim(std::string_view(arg).substr(0, eq)));
+  if (name.empty()) {
+    throw ConfigError(where + "empty key, expected key=value");
+  }
+  return ParseAssignment(schema, name, std::string_view(arg).substr(eq + 1), where);
+}
+
 }  // namespace
+
+std::string FlagAssignment(const ConfigSchema& schema, std::string_view flag,
+                           const std::string& key, std::string_view value) {
+  ParseAssignment(schema, key, value, std::string(flag) + " " + physics::Printable(value) + ": ");
+  return key + "=" + std::string(value);
+}
+
+ConfigLayer ConfigLayer::Read(const fs::path& file, std::string prefix) {
+  try {
+    const std::string what = prefix.empty() ? "config file" : prefix + " file";
+    return {file, std::move(prefix), physics::ReadInputFile(file, what)};
+  } catch (const physics::InputFileError& e) {
+    throw ConfigError(e.what());
+  }
+}
 
 Config::Config(const ConfigSchema& schema) : schema_(std::make_shared<const ConfigSchema>(schema)) {
   values_.reserve(schema_->keys().size());

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "app/config/config_schema.h"
@@ -23,8 +24,19 @@ class ConfigError : public std::runtime_error {
 // vehicle file read with prefix "vehicle" writes `mass_kg` for "vehicle.mass_kg". A prefixed file
 // may not set "<prefix>.file", the key that names such files.
 struct ConfigLayer {
-  std::filesystem::path file;
+  ConfigLayer(std::filesystem::path path, std::string table,
+              std::optional<std::string> contents = std::nullopt)
+      : file(std::move(path)), prefix(std::move(table)), text(std::move(contents)) {}
+
+  std::filesystem::path file;  // names it in messages; its relative paths resolve against it
   std::string prefix;
+  // The file's contents once read; Resolve reads `file` when unset. A layer resolved more than
+  // once is read once (Read), so a pipe (`--config <(...)`) or a FIFO works like a file.
+  std::optional<std::string> text;
+
+  // Reads `file` whole (at most physics::kMaxInputBytes); throws ConfigError naming the file and
+  // the errno text.
+  static ConfigLayer Read(const std::filesystem::path& file, std::string prefix);
 };
 
 // The effective value of every schema key. Holds its own copy of the schema, so it stays valid
@@ -67,5 +79,11 @@ class Config {
   std::shared_ptr<const ConfigSchema> schema_;
   std::vector<ConfigValue> values_;  // parallel to schema_->keys()
 };
+
+// "key=value" for a command's own flag (--speed 20: "run.speed_kmh=20"), checked now as a --set
+// of the key is, so a flag accepts exactly the key's values and says so in the key's words:
+// "--speed nan: key 'run.speed_kmh' must be in (0, 60] km/h, got nan". Throws ConfigError.
+std::string FlagAssignment(const ConfigSchema& schema, std::string_view flag,
+                           const std::string& key, std::string_view value);
 
 }  // namespace teleopsim::app

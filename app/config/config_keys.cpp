@@ -12,6 +12,7 @@ ConfigSchema BuildSchema() {
   schema.Add({.name = "track.file",
               .type = ConfigType::kPath,
               .default_value = (AssetDir() / "tracks/paper.toml").string(),
+              .required = true,
               .help = "track file (assets/tracks/*.toml)"});
   schema.Add({.name = "track.sample_spacing_m",
               .type = ConfigType::kFloat,

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "physics/names.h"
+
 namespace teleopsim::app {
 namespace {
 
@@ -178,6 +180,9 @@ std::string FormatAllowed(const ConfigKey& key) {
     }
     return out;
   }
+  if (key.type == ConfigType::kString && key.is_name) {
+    return std::string(physics::kNameRule);
+  }
   const bool numeric = key.type == ConfigType::kInt || key.type == ConfigType::kFloat ||
                        key.type == ConfigType::kFloatList;
   if (!numeric || (std::isinf(key.min) && std::isinf(key.max))) {
@@ -230,9 +235,15 @@ std::optional<std::string> CheckAllowed(const ConfigKey& key, const ConfigValue&
       }
       break;
     }
-    case ConfigType::kBool:
     case ConfigType::kString:
+      if (key.is_name)
+        return physics::NameProblem(std::get<std::string>(value));
+      break;
     case ConfigType::kPath:
+      if (key.required && std::get<std::string>(value).empty())
+        return std::string("must name a file, got an empty path");
+      break;
+    case ConfigType::kBool:
       break;
   }
   return std::nullopt;

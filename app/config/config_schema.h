@@ -28,7 +28,10 @@ struct ConfigKey {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;          // (min, max] instead of [min, max]
   std::vector<std::string> choices{};  // kEnum only
-  std::string help{};                  // one line
+  // kString only: a name that outputs repeat (vehicle.name), so it keeps physics/names.h's rule
+  bool is_name = false;
+  bool required = false;  // kPath only: may not be empty (the file is always read)
+  std::string help{};     // one line
 };
 
 class ConfigSchema {

@@ -189,7 +189,9 @@ class SchemaWriter {
     schema_.Add(Key(name, ConfigType::kBool, value, {}, help));
   }
   void Text(std::string_view name, const std::string& value, std::string_view help) {
-    schema_.Add(Key(name, ConfigType::kString, value, {}, help));
+    ConfigKey key = Key(name, ConfigType::kString, value, {}, help);
+    key.is_name = true;  // the one text field, the car's name, goes into summary.json and the HUD
+    schema_.Add(std::move(key));
   }
 
  private:
@@ -332,15 +334,16 @@ physics::VehicleParams VehicleParamsFrom(const Config& config) {
 Config ResolveWithVehicle(const ConfigSchema& schema,
                           const std::optional<std::filesystem::path>& scenario,
                           const std::vector<std::string>& sets) {
+  // read once for both passes: a scenario on a pipe can be read only once
+  std::vector<ConfigLayer> layers;
+  if (scenario) {
+    layers.push_back(ConfigLayer::Read(*scenario, ""));
+  }
   // The first pass only finds the vehicle file, which the scenario or a --set may choose.
   const std::filesystem::path vehicle_file =
-      Config::Resolve(schema, scenario, sets).GetPath(FullName("file"));
-  std::vector<ConfigLayer> layers;
+      Config::Resolve(schema, layers, sets).GetPath(FullName("file"));
   if (!vehicle_file.empty()) {
-    layers.push_back({vehicle_file, std::string(kTable)});
-  }
-  if (scenario) {
-    layers.push_back({*scenario, ""});
+    layers.insert(layers.begin(), ConfigLayer::Read(vehicle_file, std::string(kTable)));
   }
   return Config::Resolve(schema, layers, sets);
 }

@@ -155,7 +155,8 @@ TEST_F(ConfigTest, MissingFileIsAConfigError) {
     Config::Resolve(schema_, dir_ / "missing.toml", {});
     FAIL() << "no error for a missing file";
   } catch (const ConfigError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("missing.toml: cannot read config file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("missing.toml: cannot open config file: No such file or directory"));
   }
 }
 
