@@ -8,6 +8,12 @@
 
 namespace teleopsim::render {
 
+// The largest frame drawn (8K UHD): a frame is held several times over (the GL buffer, the
+// readback, the encoder pipe), ~130 MB each at this size, so a typo like 100000x100000 (40 GB)
+// fails with a message instead of exhausting memory.
+inline constexpr int kMaxImageWidth = 7680;
+inline constexpr int kMaxImageHeight = 4320;
+
 // An RGBA8 image, row-major, row 0 at the top (the way images are viewed and stored; OpenGL's
 // readback is bottom-up and is flipped when read).
 struct Image {

@@ -5,12 +5,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/image.h"
+
 namespace teleopsim::render {
 
 OsMesaContext::OsMesaContext(int width, int height) : width_(width), height_(height) {
-  if (width <= 0 || height <= 0) {
-    throw std::invalid_argument("OsMesaContext: size must be positive, got " +
-                                std::to_string(width) + "x" + std::to_string(height));
+  if (width <= 0 || height <= 0 || width > kMaxImageWidth || height > kMaxImageHeight) {
+    throw std::invalid_argument("OsMesaContext: size must be in 1x1.." +
+                                std::to_string(kMaxImageWidth) + "x" +
+                                std::to_string(kMaxImageHeight) + ", got " + std::to_string(width) +
+                                "x" + std::to_string(height));
   }
   // Mesa returns the highest core version it has (4.5 on llvmpipe) for a 3.3 request.
   const int attribs[] = {OSMESA_FORMAT,

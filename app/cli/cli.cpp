@@ -2,11 +2,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <new>
 #include <string>
 #include <vector>
 
 #include "app/cli/commands.h"
 #include "app/io/version.h"
+#include "physics/input_file.h"
 
 namespace teleopsim::app {
 
@@ -31,8 +33,15 @@ int RunCli(int argc, char** argv) {
       if (const int code = run(); code >= 0)
         return code;
     }
+  } catch (const std::bad_alloc&) {
+    // every input is bounded (docs/design.md section 11), so this is a limit we did not foresee
+    const std::string command = app.get_subcommands().front()->get_name();
+    std::fprintf(stderr, "teleopsim: error: %s: out of memory; make the inputs smaller\n",
+                 command.c_str());
+    return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "teleopsim: error: %s\n", e.what());
+    // one line, whatever bytes an input put into the message
+    std::fprintf(stderr, "teleopsim: error: %s\n", physics::Printable(e.what(), 2000).c_str());
     return 1;
   }
   return 2;

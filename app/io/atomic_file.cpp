@@ -33,8 +33,9 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
     if (!out) {
+      const std::string reason = std::strerror(errno);  // ENOSPC, EFBIG, EIO: say which
       fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write '" + tmp.string() + "'");
+      throw std::runtime_error("cannot write '" + tmp.string() + "': " + reason);
     }
   }
   fs::rename(tmp, path, ec);

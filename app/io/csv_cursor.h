@@ -10,10 +10,14 @@
 #include <string_view>
 #include <vector>
 
+#include "physics/input_file.h"
+
 namespace teleopsim::app {
 
-// The whole of a small text file; throws std::runtime_error naming it when it cannot be read.
-std::string ReadText(const std::filesystem::path& file);
+// The whole of a file a run wrote, read once and at most `max_bytes` (physics/input_file.h);
+// throws std::runtime_error naming it, its role `what` and why when it cannot be read.
+std::string ReadText(const std::filesystem::path& file, std::string_view what = "file",
+                     std::size_t max_bytes = physics::kMaxRunOutputBytes);
 
 struct CsvField {
   std::string_view text;
@@ -23,7 +27,8 @@ struct CsvField {
 // One CSV file being read: splits lines into fields and reports errors at their position.
 class CsvCursor {
  public:
-  CsvCursor(const std::string& text, const std::string& file) : text_(text), file_(file) {}
+  CsvCursor(const std::string& text, const std::string& file)
+      : text_(text), file_(physics::Printable(file, 200)) {}
 
   // The next line's fields; false at the end of the text.
   bool Next(std::vector<CsvField>* fields) {
@@ -60,8 +65,8 @@ class CsvCursor {
     const char* end = f.text.data() + f.text.size();
     const auto [ptr, ec] = std::from_chars(f.text.data(), end, value);
     if (f.text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value)) {
-      Fail(f.column,
-           "column '" + std::string(name) + "': '" + std::string(f.text) + "' is not a number");
+      Fail(f.column, "column '" + std::string(name) + "': '" + physics::Printable(f.text) +
+                         "' is not a number");
     }
     return value;
   }

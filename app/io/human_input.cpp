@@ -18,8 +18,9 @@ RecordedHumanInput RecordedHumanInput::Parse(const std::string& text, const std:
     csv.ExpectFields(fields, count);
     Row row{csv.Number(fields[column[0]], "t"), csv.Number(fields[column[1]], "steer")};
     if (row.steer < -1.0 || row.steer > 1.0) {
-      csv.Fail(fields[column[1]].column,
-               "column 'steer': " + std::string(fields[column[1]].text) + " is outside [-1, 1]");
+      csv.Fail(
+          fields[column[1]].column,
+          "column 'steer': " + physics::Printable(fields[column[1]].text) + " is outside [-1, 1]");
     }
     if (!input.rows_.empty() && row.t < input.rows_.back().t)
       csv.Fail(fields[column[0]].column, "column 't': times go backwards");
@@ -29,7 +30,7 @@ RecordedHumanInput RecordedHumanInput::Parse(const std::string& text, const std:
 }
 
 RecordedHumanInput RecordedHumanInput::Read(const std::filesystem::path& path) {
-  return Parse(ReadText(path), path.string());
+  return Parse(ReadText(path, "human input", physics::kMaxInputBytes), path.string());
 }
 
 double RecordedHumanInput::At(double t) const {

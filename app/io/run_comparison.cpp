@@ -5,14 +5,33 @@
 #include <stdexcept>
 
 #include "app/io/csv_cursor.h"
+#include "physics/names.h"
 
 namespace teleopsim::app {
 
 namespace {
 
+// A name from summary.json, which goes unquoted into the comparison's CSV and table.
+std::string Name(const nlohmann::json& j, const char* key) {
+  std::string name = j.at(key).get<std::string>();
+  if (const auto problem = physics::NameProblem(name))
+    throw std::runtime_error(std::string("key '") + key + "' " + *problem);
+  return name;
+}
+
+// A CSV field that may hold any text (a directory's path): quoted when it would split the row.
+std::string CsvQuoted(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos)
+    return text;
+  std::string out = "\"";
+  for (const char c : text)
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 RegionMetrics MetricsFrom(const nlohmann::json& j) {
   RegionMetrics m;
-  m.region = j.at("region").get<std::string>();
+  m.region = Name(j, "region");
   m.rms_cte_m = j.at("rms_cte_m").get<double>();
   m.max_cte_m = j.at("max_cte_m").get<double>();
   m.max_heading_err_rad = j.at("max_heading_err_rad").get<double>();
@@ -56,20 +75,21 @@ RunSummary ReadRunSummary(const std::filesystem::path& dir) {
     throw std::runtime_error(file.string() + ": missing (not a finished run directory)");
   RunSummary r;
   r.dir = dir;
+  const std::string text = ReadText(file, "run summary");
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadText(file));
-    r.mode = j.at("mode").get<std::string>();
+    const nlohmann::json j = nlohmann::json::parse(text);
+    r.mode = Name(j, "mode");
     r.speed_kmh = j.at("speed_kmh").get<double>();
     r.seed = j.at("seed").get<std::uint64_t>();
-    r.track = j.at("track").get<std::string>();
+    r.track = Name(j, "track");
     r.finished = j.at("finished").get<bool>();
     r.resets = j.at("resets").get<int>();
     r.sim_time_s = j.at("sim_time_s").get<double>();
     r.lap = MetricsFrom(j.at("lap"));
     for (const nlohmann::json& region : j.at("regions"))
       r.regions.push_back(MetricsFrom(region));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw std::runtime_error(physics::Printable(file.string(), 200) + ": " + e.what());
   }
   return r;
 }
@@ -105,11 +125,11 @@ std::string ComparisonCsv(const std::vector<RunSummary>& runs) {
     std::vector<RegionMetrics> rows = r.regions;
     rows.push_back(r.lap);
     for (const RegionMetrics& m : rows) {
-      char row[512];
-      std::snprintf(row, sizeof row, "%s,%s,%g,%llu,%s,%.6f,%.6f,%.4f,%.5f,%d\n",
-                    r.dir.string().c_str(), r.mode.c_str(), r.speed_kmh,
-                    static_cast<unsigned long long>(r.seed), m.region.c_str(), m.rms_cte_m,
-                    m.max_cte_m, m.time_s, m.mean_speed_mps, m.reset ? 1 : 0);
+      char row[256];
+      std::snprintf(row, sizeof row, ",%s,%g,%llu,%s,%.6f,%.6f,%.4f,%.5f,%d\n", r.mode.c_str(),
+                    r.speed_kmh, static_cast<unsigned long long>(r.seed), m.region.c_str(),
+                    m.rms_cte_m, m.max_cte_m, m.time_s, m.mean_speed_mps, m.reset ? 1 : 0);
+      out += CsvQuoted(r.dir.string());
       out += row;
     }
   }

@@ -191,7 +191,7 @@ RecordedRun RecordedRun::Read(const fs::path& dir) {
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m")),
       VehicleParamsFrom(config));
   try {
-    const nlohmann::json summary = nlohmann::json::parse(ReadText(summary_file));
+    const nlohmann::json summary = nlohmann::json::parse(ReadText(summary_file, "run summary"));
     run.mode_ = summary.at("mode").get<std::string>();
     run.v_ref_mps_ = summary.at("speed_kmh").get<double>() * units::kMpsPerKmh;
     run.track_name_ = summary.at("track").get<std::string>();
@@ -201,9 +201,9 @@ RecordedRun RecordedRun::Read(const fs::path& dir) {
     throw std::runtime_error(summary_file.string() + ": " + e.what());
   }
   const fs::path timeseries = dir / "timeseries.csv";
-  run.rows_ = ParseTimeseries(ReadText(timeseries), timeseries.string());
+  run.rows_ = ParseTimeseries(ReadText(timeseries, "timeseries"), timeseries.string());
   if (const fs::path nmpc = dir / "nmpc.csv"; fs::exists(nmpc))
-    run.solves_ = ParseNmpc(ReadText(nmpc), nmpc.string());
+    run.solves_ = ParseNmpc(ReadText(nmpc, "NMPC log"), nmpc.string());
   return run;
 }
 

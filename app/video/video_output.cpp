@@ -162,6 +162,12 @@ void ValidateVideoOptions(const VideoOptions& options, const fs::path& out, doub
     throw std::runtime_error("--size must be even and non-zero (H.264 in yuv420p), got " +
                              std::to_string(options.width) + "x" + std::to_string(options.height));
   }
+  if (options.width > render::kMaxImageWidth || options.height > render::kMaxImageHeight) {
+    throw std::runtime_error("--size " + std::to_string(options.width) + "x" +
+                             std::to_string(options.height) + ": must be at most " +
+                             std::to_string(render::kMaxImageWidth) + "x" +
+                             std::to_string(render::kMaxImageHeight));
+  }
   if (!(options.fps >= kMinRate_fps && options.fps <= kMaxRate_fps)) {
     char text[64];
     std::snprintf(text, sizeof text, "%g", options.fps);
