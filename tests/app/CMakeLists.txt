@@ -1,5 +1,6 @@
 # One test binary for app/, its sources mirroring app/'s folders.
 teleopsim_add_test(app_test
+  cli/bad_input_test.cpp
   cli/compare_command_test.cpp
   cli/maneuver_command_test.cpp
   cli/run_command_test.cpp
