@@ -15,6 +15,9 @@ namespace {
 constexpr double kCurvatureJumpTolerance = 1e-6;  // 1/m; files round 1/R to ~10 digits
 constexpr double kMaxMu = 1.5;
 constexpr double kMaxConeOffset = 20.0;  // m
+// Longer than any real circuit (the Nordschleife is 20.8 km); bounds the samples a Track holds,
+// 10 M at the finest spacing the configuration allows (0.005 m), and keeps their count an int.
+constexpr double kMaxTrackLength = 50000.0;  // m
 
 // Collects the context of a message: "FILE: segment 3 (region B): ".
 class Where {
@@ -286,6 +289,14 @@ TrackDef ParseTrackDef(std::string_view toml_text, const std::filesystem::path& 
     const toml::table& t =
         RequireTable((*segments)[i], "each [[segment]]", where.Segment(index, ""));
     track.segments.push_back(ParseSegment(t, track, where, index));
+  }
+  double length = 0.0;
+  for (const SegmentDef& seg : track.segments)
+    length += seg.length_m;
+  if (!(length <= kMaxTrackLength)) {
+    std::ostringstream msg;
+    msg << "the segments' lengths add up to " << length << " m, more than the 50000 m allowed";
+    where.Fail(msg.str());
   }
   CheckRegions(track, where);
   CheckCurvatureContinuity(track, where);
