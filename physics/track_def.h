@@ -59,9 +59,9 @@ class TrackError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads and validates a track file. Rejects unknown keys, non-positive lengths, tracks longer than
-// 50 km, curvature jumps between consecutive segments (> 1e-6 1/m), unknown or out-of-order
-// regions, mu outside (0, 1.5], and gusts or cones that do not fit their segment.
+// Loads and validates a track file. Rejects unknown keys, non-positive lengths, curvature jumps
+// between consecutive segments (> 1e-6 1/m), unknown or out-of-order regions, mu outside (0, 1.5],
+// and gusts or cones that do not fit their segment.
 TrackDef LoadTrackDef(const std::filesystem::path& file);
 
 // Same, from TOML text (`source` names it in messages).

@@ -65,7 +65,7 @@ int Report(const ReportOptions& o) {
   }
   if (!jobs.empty()) {
     std::fprintf(stderr, "report: tuning curves of %zu driver(s)\n", jobs.size());
-    if (RunJobs(jobs, 2, [](std::size_t, int) {}) > 0) {
+    if (RunJobs(jobs, 2, [](std::size_t, int) {}).failed > 0) {
       throw std::runtime_error("tuning failed; see " + tuning.string() + "/tune_*.log");
     }
   }

@@ -6,14 +6,28 @@
 #include "app/config/config_options.h"
 #include "app/config/run_setup.h"
 #include "app/io/atomic_file.h"
+#include "app/io/experiment_id.h"
 #include "app/io/human_input.h"
+#include "app/io/run_directory.h"
 #include "app/io/run_output.h"
+#include "app/io/stop_signals.h"
 #include "app/sim/closed_loop.h"
 #include "app/video/video_output.h"
 
 namespace teleopsim::app {
 
 namespace {
+
+// Without a video, a run still stops cleanly on a stop signal: checked 10 times a simulated second.
+FrameHook StopHook() {
+  FrameHook hook;
+  hook.rate_hz = 10.0;
+  hook.on_frame = [](const FrameSample& sample) {
+    if (const int signal_number = StopSignals::Received())
+      throw Interrupted(sample.t, signal_number);
+  };
+  return hook;
+}
 
 // --realtime without a value: a solve may take the NMPC's whole 50 Hz period.
 constexpr const char* kDefaultRealtimeDeadline_ms = "20";
@@ -57,26 +71,51 @@ int Run(const RunOptions& o) {
   }
   if (o.video.any())
     ValidateVideoOptions(o.video, o.out, settings.max_time_s);
-  RequireWritableDirectory(o.out);
+  // an input file that cannot be read fails here, before the run
+  const std::string experiment = ExperimentId(config);
+  // from the staging directory's creation to the swap: a stop signal ends the run cleanly
+  const StopSignals stop_signals;
+  RunDirectoryWriter directory(o.out);
 
   std::optional<FrameWriter> frames;
-  if (o.video.any())
-    frames.emplace(o.video, o.out, track, vehicle, settings.mode.name);
-  const FrameHook hook = frames ? frames->Hook() : FrameHook{};
+  if (o.video.any()) {
+    frames.emplace(o.video, directory.staging(), track, vehicle, settings.mode.name);
+    frames->ShowAs(o.out);
+  }
+  const FrameHook hook = frames ? frames->Hook() : StopHook();
   RunResult result;
   try {
     result = RunClosedLoop(track, vehicle, settings, o.profile, hook, human);
   } catch (const Interrupted& stop) {
-    return frames->Abandon(stop);  // no run directory: only a finished run writes one
+    // no run directory: only a finished run writes one
+    if (!frames) {
+      std::fprintf(stderr, "teleopsim: %s at t = %.3f s (simulated); no run directory written\n",
+                   stop.what(), stop.t_s());
+      return StopSignals::ExitCode(stop.signal_number());
+    }
+    frames->ShowAs(directory.interrupted_dir());
+    const int code = frames->Abandon(stop);
+    directory.KeepAsInterrupted();
+    std::fprintf(stderr, "  %s holds them; it is not a run directory\n",
+                 directory.interrupted_dir().c_str());
+    return code;
   }
   const RunOutput output = DescribeRun(result, settings, track, vehicle.name);
-  WriteRunDirectory(o.out, output, result, config);
-  if (frames)
-    frames->Finish();  // after the results, which an encoder failure must not cost
+  WriteRunFiles(directory.staging(), output, result, config);
+  std::string video_error;
+  if (frames) {
+    try {
+      frames->Finish();
+    } catch (const std::exception& e) {
+      video_error = e.what();  // the results stand without their video
+    }
+  }
+  directory.Commit(experiment);
   std::printf("%s at %g km/h, seed %llu: lap RMS cte %.3f m, max %.3f m, %d reset(s), %s\n",
               settings.mode.name, settings.speed_kmh,
               static_cast<unsigned long long>(settings.seed), result.lap.rms_cte_m,
-              result.lap.max_cte_m, result.resets, result.finished ? "finished" : "did not reach the end");
+              result.lap.max_cte_m, result.resets,
+              result.finished ? "finished" : "did not reach the end");
   std::printf("%.1f s simulated in %.2f s wall (%.0fx real time)\n", result.timing.sim_s,
               result.timing.wall_s, result.timing.sim_s / std::max(result.timing.wall_s, 1e-9));
   if (o.profile) {
@@ -85,6 +124,10 @@ int Run(const RunOptions& o) {
     }
   }
   std::printf("wrote %s\n", o.out.string().c_str());
+  if (!video_error.empty()) {
+    std::fprintf(stderr, "teleopsim: error: video: %s\n", video_error.c_str());
+    return 1;
+  }
   if (frames) {
     for (const std::string& line : frames->Report()) {
       std::printf("%s\n", line.c_str());

@@ -499,6 +499,18 @@ std::string Config::ToToml() const {
   return out;
 }
 
+std::string Config::Canonical(const std::function<std::string(const fs::path&)>& path_value) const {
+  const auto& keys = schema_->keys();
+  std::string out;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    out += keys[i].name + " = ";
+    out += keys[i].type == ConfigType::kPath ? path_value(GetPath(keys[i].name))
+                                             : FormatTomlValue(values_[i]);
+    out += '\n';
+  }
+  return out;
+}
+
 bool Config::operator==(const Config& other) const {
   const auto& a = schema_->keys();
   const auto& b = other.schema_->keys();

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -68,6 +69,11 @@ class Config {
   // Every schema key, grouped in TOML tables by dotted prefix in schema order, each line with a
   // trailing "# [unit] help" comment. Resolve() on this text yields an identical Config.
   std::string ToToml() const;
+  // One `name = value` line per key in schema order, a path's value replaced by
+  // path_value(GetPath(key)) (e.g. a digest of the file's content): what identifies an experiment
+  // whatever the paths and comments.
+  std::string Canonical(
+      const std::function<std::string(const std::filesystem::path&)>& path_value) const;
 
   bool operator==(const Config& other) const;  // same keys and values
 

@@ -1,16 +1,37 @@
 #include "app/io/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
 namespace teleopsim::app {
+
+namespace {
+
+std::string Reason(int error) {
+  return std::strerror(error);
+}
+
+// write(2) until done; false with errno set on a failure (ENOSPC, EIO, ...)
+bool WriteAll(int fd, std::string_view content) {
+  while (!content.empty()) {
+    const ssize_t n = ::write(fd, content.data(), content.size());
+    if (n < 0 && errno == EINTR)
+      continue;
+    if (n <= 0)
+      return false;
+    content.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+}  // namespace
 
 void WriteFileAtomic(const std::filesystem::path& path, std::string_view content) {
   namespace fs = std::filesystem;
@@ -25,18 +46,18 @@ void WriteFileAtomic(const std::filesystem::path& path, std::string_view content
   // the pid keeps parallel writers of the same file from sharing a temporary
   fs::path tmp = path;
   tmp += ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error("cannot write '" + tmp.string() + "': " + std::strerror(errno));
-    }
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      const std::string reason = std::strerror(errno);  // ENOSPC, EFBIG, EIO: say which
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write '" + tmp.string() + "': " + reason);
-    }
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write '" + tmp.string() + "': " + Reason(errno));
+  // the data reach the disk before the rename publishes them: a crash leaves the old file or
+  // the new one, and a full disk is reported here, not lost in the page cache
+  const bool written = WriteAll(fd, content) && ::fsync(fd) == 0;
+  const int write_error = errno;
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed) {
+    const std::string reason = Reason(written ? errno : write_error);
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot write '" + path.string() + "': " + reason);
   }
   fs::rename(tmp, path, ec);
   if (ec) {
@@ -58,6 +79,29 @@ void RequireWritableDirectory(const std::filesystem::path& dir) {
   }
   std::fclose(f);
   std::filesystem::remove(probe, ec);
+}
+
+TemporaryFile::TemporaryFile(const std::string& stem, const std::string& suffix,
+                             std::string_view content) {
+  std::string name =
+      (std::filesystem::temp_directory_path() / (stem + "-XXXXXX" + suffix)).string();
+  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+  if (fd < 0)
+    throw std::runtime_error("cannot create a temporary file '" + name + "': " + Reason(errno));
+  path_ = name;
+  const bool written = WriteAll(fd, content);
+  const int error = errno;
+  ::close(fd);
+  if (!written) {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+    throw std::runtime_error("cannot write '" + name + "': " + Reason(error));
+  }
+}
+
+TemporaryFile::~TemporaryFile() {
+  std::error_code ec;
+  std::filesystem::remove(path_, ec);
 }
 
 }  // namespace teleopsim::app

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/io/csv_cursor.h"
+#include "app/io/run_directory.h"
 #include "physics/names.h"
 
 namespace teleopsim::app {
@@ -70,9 +71,8 @@ std::string RunLabel(const RunSummary& r) {
 }
 
 RunSummary ReadRunSummary(const std::filesystem::path& dir) {
+  VerifyRunDirectory(dir);  // complete, and its files as the run wrote them
   const std::filesystem::path file = dir / "summary.json";
-  if (!std::filesystem::exists(file))
-    throw std::runtime_error(file.string() + ": missing (not a finished run directory)");
   RunSummary r;
   r.dir = dir;
   const std::string text = ReadText(file, "run summary");

@@ -4,7 +4,9 @@
 #include <cstdio>
 
 #include "app/io/atomic_file.h"
+#include "app/io/experiment_id.h"
 #include "app/io/run_csv.h"
+#include "app/io/run_directory.h"
 #include "app/io/version.h"
 
 namespace teleopsim::app {
@@ -89,8 +91,8 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
   return out;
 }
 
-void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
-                       const RunResult& result, const Config& config) {
+void WriteRunFiles(const std::filesystem::path& dir, const RunOutput& output,
+                   const RunResult& result, const Config& config) {
   WriteResolvedConfig(config, dir);
   WriteFileAtomic(dir / "timeseries.csv", FormatTimeseries(result.timeseries));
   WriteFileAtomic(dir / "regions.csv", output.regions_csv);
@@ -100,6 +102,13 @@ void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output
     WriteFileAtomic(dir / "human_input.csv", FormatHumanInput(result.human_input));
   WriteFileAtomic(dir / "timing.json", output.timing.dump(2) + "\n");
   WriteFileAtomic(dir / "summary.json", output.summary.dump(2) + "\n");
+}
+
+void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
+                       const RunResult& result, const Config& config) {
+  RunDirectoryWriter writer(dir);
+  WriteRunFiles(writer.staging(), output, result, config);
+  writer.Commit(ExperimentId(config));
 }
 
 }  // namespace teleopsim::app

@@ -23,7 +23,12 @@ RunOutput DescribeRun(const RunResult& result, const RunSettings& settings,
 // Writes config.ToToml() to dir/config.resolved.toml atomically: the file that repeats a run.
 void WriteResolvedConfig(const Config& config, const std::filesystem::path& dir);
 
-// writes every file atomically; summary.json last, so its presence marks a complete run
+// Writes the run's files into `dir` (a RunDirectoryWriter's staging directory), each atomically.
+void WriteRunFiles(const std::filesystem::path& dir, const RunOutput& output,
+                   const RunResult& result, const Config& config);
+
+// The whole run directory at once (run_directory.h): the files, then the manifest with the
+// configuration's ExperimentId, swapped in for `dir`.
 void WriteRunDirectory(const std::filesystem::path& dir, const RunOutput& output,
                        const RunResult& result, const Config& config);
 

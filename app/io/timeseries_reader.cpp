@@ -15,6 +15,7 @@
 #include "app/config/vehicle_keys.h"
 #include "app/io/csv_cursor.h"
 #include "app/io/run_csv.h"
+#include "app/io/run_directory.h"
 #include "physics/units.h"
 
 namespace teleopsim::app {
@@ -175,17 +176,9 @@ std::vector<NmpcSolve> ParseNmpc(const std::string& text, const std::string& fil
 }
 
 RecordedRun RecordedRun::Read(const fs::path& dir) {
-  if (!fs::is_directory(dir))
-    throw std::runtime_error("run directory '" + dir.string() + "' does not exist");
-  // summary.json is written last: without it the run did not finish
+  VerifyRunDirectory(dir);  // complete, and its files as the run wrote them
   const fs::path summary_file = dir / "summary.json";
-  if (!fs::exists(summary_file)) {
-    throw std::runtime_error("'" + dir.string() +
-                             "' is not a finished run directory: summary.json is missing");
-  }
   const fs::path config_file = dir / "config.resolved.toml";
-  if (!fs::exists(config_file))
-    throw std::runtime_error("cannot read " + config_file.string() + ": no such file");
   const Config config = ResolveWithVehicle(BuildSchema(), config_file, {});
   RecordedRun run(
       physics::Track::Load(config.GetPath("track.file"), config.GetFloat("track.sample_spacing_m")),

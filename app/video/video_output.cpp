@@ -1,11 +1,9 @@
 #include "app/video/video_output.h"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
-#include <csignal>
 #include <cstdio>
 #include <string_view>
 #include <system_error>
@@ -23,33 +21,6 @@ constexpr double kMaxRate_fps = 240.0;
 // MSAA off: llvmpipe renders 4x MSAA at a quarter of the speed (tools/bench render_bench),
 // which would make the encoder wait on the renderer
 constexpr int kMsaaSamples = 0;
-constexpr int kInterruptedExit = 128 + SIGINT;  // the shell's convention for a SIGINT death
-
-volatile std::sig_atomic_t g_interrupted = 0;
-struct sigaction g_previous_sigint;
-
-extern "C" void OnSigint(int) {
-  g_interrupted = 1;
-}
-
-// SIGINT only sets the flag; a second one kills at once (SA_RESETHAND), for a stuck encoder. An
-// ignored SIGINT (nohup, a background job) stays ignored.
-void InstallSigint() {
-  g_interrupted = 0;
-  sigaction(SIGINT, nullptr, &g_previous_sigint);
-  if (g_previous_sigint.sa_handler == SIG_IGN)
-    return;
-  struct sigaction action = {};
-  action.sa_handler = OnSigint;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESTART | SA_RESETHAND;
-  sigaction(SIGINT, &action, nullptr);
-}
-
-void RestoreSigint() {
-  sigaction(SIGINT, &g_previous_sigint, nullptr);
-}
-
 std::optional<std::pair<int, int>> ParseSize(std::string_view text) {
   const std::size_t x = text.find('x');
   if (x == std::string_view::npos)
@@ -226,14 +197,10 @@ FrameWriter::FrameWriter(const VideoOptions& options, const fs::path& out,
     fs::create_directories(out / "frames");
     index_csv_ = "frame,t\n";
   }
-  InstallSigint();
-  handler_installed_ = true;
+  stop_signals_.emplace();
 }
 
-FrameWriter::~FrameWriter() {
-  if (handler_installed_)
-    RestoreSigint();
-}
+FrameWriter::~FrameWriter() = default;
 
 FrameHook FrameWriter::Hook() {
   FrameHook hook;
@@ -244,8 +211,8 @@ FrameHook FrameWriter::Hook() {
 }
 
 void FrameWriter::Consume(const FrameSample& sample) {
-  if (g_interrupted != 0)
-    throw Interrupted(last_t_);
+  if (const int signal_number = StopSignals::Received())
+    throw Interrupted(last_t_, signal_number);
   const render::FrameScene scene = BuildFrameScene(sample, vehicle_, mode_name_, track_, &trail_);
   RenderDue(sample, scene);
   last_t_ = sample.t;
@@ -291,8 +258,7 @@ void FrameWriter::Finish() {
     video_->Close();
   if (options_.frames)
     WriteIndex();
-  RestoreSigint();
-  handler_installed_ = false;
+  stop_signals_.reset();
 }
 
 int FrameWriter::Abandon(const Interrupted& stop) noexcept {
@@ -304,19 +270,30 @@ int FrameWriter::Abandon(const Interrupted& stop) noexcept {
   } catch (const std::exception&) {
     index_ok = false;
   }
-  RestoreSigint();
-  handler_installed_ = false;
-  std::fprintf(stderr, "teleopsim: interrupted at t = %.3f s (simulated)\n", stop.t_s());
+  stop_signals_.reset();
+  std::fprintf(stderr, "teleopsim: %s at t = %.3f s (simulated)\n", stop.what(), stop.t_s());
   if (video_) {
-    std::fprintf(stderr, "  video %s: %d frames%s\n", video_->path().c_str(),
+    std::fprintf(stderr, "  video %s: %d frames%s\n", Shown(video_->path()).c_str(),
                  video_->frames_written(),
                  video_ok ? ", closed and playable" : ", NOT finished (see ffmpeg's log)");
   }
   if (options_.frames) {
-    std::fprintf(stderr, "  frames %s: %ld PNGs%s\n", (out_ / "frames").c_str(), next_frame_,
+    std::fprintf(stderr, "  frames %s: %ld PNGs%s\n", Shown(out_ / "frames").c_str(), next_frame_,
                  index_ok ? " and index.csv" : ", index.csv not written");
   }
-  return kInterruptedExit;
+  return StopSignals::ExitCode(stop.signal_number());
+}
+
+void FrameWriter::ShowAs(const fs::path& dir) {
+  shown_out_ = dir;
+}
+
+std::string FrameWriter::Shown(const fs::path& path) const {
+  const std::string p = path.string();
+  const std::string out = out_.string();
+  if (shown_out_.empty() || p.rfind(out, 0) != 0)
+    return p;
+  return shown_out_.string() + p.substr(out.size());
 }
 
 std::vector<std::string> FrameWriter::Report() const {
@@ -325,16 +302,16 @@ std::vector<std::string> FrameWriter::Report() const {
   std::snprintf(size, sizeof size, "%dx%d, %g fps", options_.width, options_.height, options_.fps);
   const std::string camera(render::CameraModeName(options_.camera));
   if (video_) {
-    lines.push_back("wrote video " + video_->path().string() + " (" +
+    lines.push_back("wrote video " + Shown(video_->path()) + " (" +
                     std::to_string(video_->frames_written()) + " frames, " + size + ", " + camera +
                     " camera)");
   }
   if (options_.frames) {
-    lines.push_back("wrote frames " + (out_ / "frames").string() + "/ (" +
-                    std::to_string(next_frame_) + " PNGs, index.csv)");
+    lines.push_back("wrote frames " + Shown(out_ / "frames") + "/ (" + std::to_string(next_frame_) +
+                    " PNGs, index.csv)");
   }
   for (const fs::path& p : snapshots_written_) {
-    lines.push_back("wrote snapshot " + p.string());
+    lines.push_back("wrote snapshot " + Shown(p));
   }
   for (std::size_t i = next_snapshot_; i < snapshots_.size(); ++i) {
     lines.push_back("no snapshot at " + Seconds(snapshots_[i]) + " s: the run ended at " +

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/io/scene_builder.h"
+#include "app/io/stop_signals.h"
 #include "app/sim/closed_loop.h"
 #include "physics/track.h"
 #include "physics/vehicle_params.h"
@@ -52,21 +53,12 @@ void ValidateVideoOptions(const VideoOptions& options, const std::filesystem::pa
 // FrameWriter::Hook() would get: every k / fps and the snapshot times, ascending.
 std::vector<double> SampleTimes(const VideoOptions& options, double end_s);
 
-// Thrown out of the frame callback once SIGINT arrived; carries the simulated time reached.
-class Interrupted : public std::runtime_error {
- public:
-  explicit Interrupted(double t_s) : std::runtime_error("interrupted"), t_s_(t_s) {}
-  double t_s() const { return t_s_; }
-
- private:
-  double t_s_;
-};
-
 // Renders FrameSamples into the outputs of VideoOptions. Grid frames (video, --frames) are due
 // at k / fps and snapshots at their own times (FrameDue: the first sample at or past each); a
 // sample is rendered once whatever it serves, and every sample feeds the trail and the HUD's
-// strip plot. While it lives, SIGINT only sets a flag: the next Consume throws Interrupted, and
-// Abandon() leaves a playable video. Not thread-safe (one GL context).
+// strip plot. While it lives, a stop signal (SIGINT, SIGTERM, SIGHUP) only sets a flag: the next
+// Consume throws Interrupted, and Abandon() leaves a playable video. Not thread-safe (one GL
+// context).
 class FrameWriter {
  public:
   // Starts ffmpeg for a video. `options` must have passed ValidateVideoOptions.
@@ -79,17 +71,22 @@ class FrameWriter {
 
   // The hook for RunClosedLoop: at the fps, plus every snapshot time.
   FrameHook Hook();
-  // One sample, times ascending. Throws Interrupted after a SIGINT.
+  // One sample, times ascending. Throws Interrupted after a stop signal.
   void Consume(const FrameSample& sample);
-  // Finishes the video and frames/index.csv and restores SIGINT; throws when ffmpeg failed.
+  // Finishes the video and frames/index.csv and restores the signals; throws when ffmpeg failed.
   void Finish();
   // After Interrupted: keeps what was written (the video closed playable, the index of the
-  // frames so far), restores SIGINT and says on stderr where it stopped. Returns the exit code.
+  // frames so far), restores the signals and says on stderr where it stopped. Returns the exit
+  // code, 128 + the signal.
   int Abandon(const Interrupted& stop) noexcept;
+  // Messages name the files written under `out` as under `dir`, where they will be once a
+  // staging directory has been swapped in (run_directory.h).
+  void ShowAs(const std::filesystem::path& dir);
   // One line per output ("wrote ...", or a snapshot the run ended before), for the report.
   std::vector<std::string> Report() const;
 
  private:
+  std::string Shown(const std::filesystem::path& path) const;
   void RenderDue(const FrameSample& sample, const render::FrameScene& scene);
   void WriteIndex() const;
 
@@ -110,7 +107,8 @@ class FrameWriter {
   double last_t_ = 0.0;
   std::string index_csv_;
   std::vector<std::filesystem::path> snapshots_written_;
-  bool handler_installed_ = false;
+  std::optional<StopSignals> stop_signals_;  // while frames are written
+  std::filesystem::path shown_out_;          // ShowAs; empty: out_ itself
 };
 
 }  // namespace teleopsim::app

@@ -4,13 +4,16 @@ teleopsim_add_test(app_test
   cli/compare_command_test.cpp
   cli/maneuver_command_test.cpp
   cli/run_command_test.cpp
+  cli/sweep_resume_test.cpp
   cli/track_command_test.cpp
   config/config_output_test.cpp
   config/config_test.cpp
   config/config_value_test.cpp
   config/data_dir_test.cpp
   config/vehicle_keys_test.cpp
+  io/atomic_file_test.cpp
   io/run_csv_test.cpp
+  io/run_directory_test.cpp
   sim/closed_loop_test.cpp
   sim/human_mode_test.cpp
   sim/maneuver_test.cpp

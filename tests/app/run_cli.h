@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -20,15 +21,19 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 
-inline RunResult RunTeleopsim(const std::string& args) {
-  const std::string command = std::string(TELEOPSIM_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+// `script` in sh, stdout and stderr together
+inline RunResult RunShell(const std::string& script) {
+  FILE* pipe = popen(("{ " + script + "; } 2>&1").c_str(), "r");
   std::string output;
   char buffer[4096];
   while (std::fgets(buffer, sizeof buffer, pipe) != nullptr)
     output += buffer;
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+inline RunResult RunTeleopsim(const std::string& args) {
+  return RunShell(std::string(TELEOPSIM_BINARY) + " " + args);
 }
 
 inline std::string Slurp(const fs::path& file) {
@@ -45,8 +50,18 @@ inline std::string FirstLine(const fs::path& file) {
   return line;
 }
 
+// The scratch root of this build tree's tests: two checkouts, or the release and asan suites,
+// running at once never share a directory.
+inline fs::path TestRoot() {
+  static const fs::path root =
+      fs::path(testing::TempDir()) /
+      ("teleopsim-" + std::to_string(std::hash<std::string>{}(TELEOPSIM_BINARY)));
+  fs::create_directories(root);
+  return root;
+}
+
 inline fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("cli_" + name);
+  const fs::path dir = TestRoot() / ("cli_" + name);
   fs::remove_all(dir);
   return dir;
 }

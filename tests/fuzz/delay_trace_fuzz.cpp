@@ -10,13 +10,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   namespace control = teleopsim::control;
   control::DelayModelConfig config;
   config.kind = control::DelayKind::kTrace;
-  config.trace_file = teleopsim::fuzz::WriteScratch("trace.txt", data, size);
   try {
+    config.trace = control::LoadDelayTrace(teleopsim::fuzz::WriteScratch("trace.txt", data, size));
     control::DelayModel model(config, 1);
     for (int i = 0; i < 4; ++i)
       model.Sample();
   } catch (const std::runtime_error&) {
-    // a malformed, negative or empty trace: the message names the file and line
+    // a malformed or negative trace: the message names the file and line
+  } catch (const std::invalid_argument&) {
+    // an empty trace: the model refuses it
   }
   return 0;
 }

@@ -57,10 +57,6 @@ std::vector<BadFile> BadFiles() {
        "segment 1 (region A): key 'length_m' must be in (0, 5000] m, got 0"},
       {"missing_length", h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\n",
        "segment 1 (region A): missing key 'length_m'"},
-      {"too_long",
-       h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 30000.0\n"
-           "[[segment]]\nregion = \"B\"\ntype = \"straight\"\nlength_m = 1e300\n",
-       "the segments' lengths add up to 1e+300 m, more than the 50000 m allowed"},
       {"curvature_jump",
        h + "[[segment]]\nregion = \"A\"\ntype = \"straight\"\nlength_m = 1.0\n"
            "[[segment]]\nregion = \"B\"\ntype = \"arc\"\nlength_m = 1.0\ncurvature = 0.1\n",

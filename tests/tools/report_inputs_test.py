@@ -16,7 +16,7 @@ from collections.abc import Callable
 SOURCE = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(SOURCE, "tools"))
 
-from teleopsim_report.synthetic import write_sweep  # noqa: E402
+from teleopsim_report.synthetic import write_manifest, write_sweep  # noqa: E402
 
 REPORT = os.path.join(SOURCE, "tools", "report.py")
 OUTPUTS = re.compile(r".*\.png|report\.(md|html)")
@@ -89,7 +89,11 @@ CASES = [
      "(expected delay-srpt_14kmh_seed1's"),
     ("run summary not JSON", "runs/delay-srpt_14kmh_seed1/summary.json", lambda p: edit_lines(p, lambda l: l[:5]),
      6, "not JSON"),
-    ("run summary missing", "runs/delay-srpt_14kmh_seed1/summary.json", os.remove, 0, "the run is incomplete"),
+    ("run summary missing", "runs/delay-srpt_14kmh_seed1/summary.json", os.remove, 0,
+     "manifest.json lists no summary.json"),
+    ("manifest missing", "runs/delay-srpt_14kmh_seed1/manifest.json", os.remove, 0, "the run is incomplete"),
+    ("manifest mismatch", "runs/delay-srpt_26kmh_seed1/timeseries.csv",
+     lambda p: edit_lines(p, lambda l: l[:-3]), 0, "does not match manifest.json"),
     ("timeseries value", "runs/delay-srpt_26kmh_seed1/timeseries.csv", lambda p: edit_lines(p, set_field(40, 3, "x")),
      40, "x 'x' is not a number"),
     ("track regions overlap", "report/track/regions.csv", lambda p: edit_lines(p, set_field(3, 1, "40")), 3,
@@ -121,6 +125,9 @@ def check(base: str, tmp: str, case: tuple) -> str | None:
     shutil.copytree(base, root)
     path = os.path.join(root, file)
     damage(path)
+    if file.startswith("runs/") and not name.startswith("manifest"):
+        # the damage is to the content, as a run could have written it: the manifest agrees
+        write_manifest(os.path.dirname(path))
     r = run(root)
     if r.returncode != 1:
         return f"exit status {r.returncode} (expected 1); stderr: {r.stderr[-500:]}"

@@ -229,7 +229,7 @@ def findings(sw, extra):
     if extra.get("ks") is not None:
         ks, n = extra["ks"]
         crit = 1.36 / math.sqrt(n) if n else float("nan")
-        add("(beyond the paper) Transit delays of the frames in use follow the truncated GEV (DESIGN 5)",
+        add("(beyond the paper) Transit delays of the frames in use follow the truncated GEV (docs/design.md section 5)",
             f"KS distance {ks:.4f} over {n} frames (5 % critical ≈ {crit:.4f}); mean {1000 * extra['mean_down']:.1f} ms "
             f"vs GEV mean {1000 * truncated_gev_mean():.1f} ms. Caveat: the log holds the transit delay of the "
             f"frame in use; a slow frame overtaken by a newer one is never used, so the used frames "

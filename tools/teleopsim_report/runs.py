@@ -1,10 +1,12 @@
-"""A run directory's summary.json and timeseries.csv (docs/design.md section 8.4), checked.
+"""A run directory's manifest, summary.json and timeseries.csv (docs/design.md section 8.4), checked.
 
-summary.json is written last, so a run directory without it is an interrupted run; its identity
-and metrics must be the ones summary.csv lists for the cell, else the timeseries beside it belongs
-to another run than the numbers the report prints.
+manifest.json is written last and lists every file's size and SHA-256, so a run directory without
+it, or whose files do not match it, is an interrupted or altered run; the summary's identity and
+metrics must be the ones summary.csv lists for the cell, else the timeseries beside it belongs to
+another run than the numbers the report prints.
 """
 
+import hashlib
 import os
 
 import numpy as np
@@ -20,14 +22,50 @@ TIMESERIES = {"s": number(0), "x": number(), "y": number(), "v": number(), "stee
               "tau2_transit": number(0, empty=True)}
 
 
+def sha256_of(path: str) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 16), b""):
+            digest.update(chunk)
+    return digest.hexdigest()
+
+
+def check_manifest(run: str, problems: Problems) -> bool:
+    """runs/<cell>/manifest.json present and every file it lists as the run wrote it."""
+    path = os.path.join(run, "manifest.json")
+    if not os.path.exists(path):
+        problems.add(path, 0, "missing: the run is incomplete (expected manifest.json, written last by "
+                              "teleopsim run)")
+        return False
+    doc = read_json(path, problems)
+    files = doc.get("files") if isinstance(doc, dict) else None
+    if not isinstance(files, list) or not files:
+        problems.add(path, 1, "no 'files' list (expected teleopsim run's manifest)")
+        return False
+    for entry in files:
+        name = entry.get("path") if isinstance(entry, dict) else None
+        if not isinstance(name, str) or os.path.isabs(name) or ".." in name.split("/"):
+            problems.add(path, 1, f"file entry {entry!r} (expected a path inside the run directory)")
+            return False
+        file = os.path.join(run, name)
+        if (not os.path.isfile(file) or os.path.getsize(file) != entry.get("bytes")
+                or sha256_of(file) != entry.get("sha256")):
+            problems.add(file, 0, "does not match manifest.json (expected the file as the run wrote it: "
+                                  "missing, changed or truncated since)")
+            return False
+    if not any(isinstance(e, dict) and e.get("path") == "summary.json" for e in files):
+        problems.add(os.path.join(run, "summary.json"), 0, "missing: manifest.json lists no summary.json "
+                                                           "(expected teleopsim run's summary)")
+        return False
+    return True
+
+
 def check_run(run: str, problems: Problems, cell: Cell, rows: dict[str, dict], csv_path: str) -> None:
     """runs/<cell>/summary.json: complete, of this cell, with the metrics of summary.csv's rows
     {region: row} for the cell."""
-    path = os.path.join(run, "summary.json")
-    if not os.path.exists(path):
-        problems.add(path, 0, "missing: the run is incomplete (expected summary.json, written last by "
-                              "teleopsim run)")
+    if not check_manifest(run, problems):
         return
+    path = os.path.join(run, "summary.json")
     doc = read_json(path, problems)
     if doc is None:
         return

@@ -1,5 +1,6 @@
 """A small synthetic sweep directory, valid in every file, for the selftest, the tests and the fuzzer."""
 
+import hashlib
 import json
 import math
 import os
@@ -95,6 +96,20 @@ def write_sweep(root: str) -> None:
             f"{th[i]:.4f},{int(v) / 3.6:.3f},1.0,0.06,0.01,0.0,0.06,{tau[i // 2]:.4f},0.25,,,,,,,,,,0\n"
             for i in range(len(s))))
         write(os.path.join(run, "summary.json"), json.dumps(run_summary(m, float(v), int(sd), regs), indent=2))
+        write_manifest(run)
+
+
+def write_manifest(run: str) -> None:
+    """The run's manifest.json over its files, as teleopsim run writes it last."""
+    files = []
+    for name in sorted(os.listdir(run)):
+        path = os.path.join(run, name)
+        if name != "manifest.json" and os.path.isfile(path):
+            with open(path, "rb") as f:
+                data = f.read()
+            files.append({"path": name, "bytes": len(data), "sha256": hashlib.sha256(data).hexdigest()})
+    write(os.path.join(run, "manifest.json"),
+          json.dumps({"teleopsim": "synthetic", "experiment": "synthetic", "files": files}, indent=2))
 
 
 def run_summary(mode: str, speed: float, seed: int, rows: list[list[str]]) -> dict:

@@ -15,17 +15,6 @@ const std::string kBinary = TELEOPSIM_BINARY;
 // a command that hangs (a FIFO opened twice) fails the test instead of stalling it
 const std::string kTimeout = "timeout 60 ";
 
-// `script` in sh, stdout and stderr together
-RunResult Shell(const std::string& script) {
-  FILE* pipe = popen(("{ " + script + "; } 2>&1").c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr)
-    output += buffer;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
 // the error is one line: "teleopsim: error: ..." and nothing after it
 void ExpectOneLineError(const RunResult& r, const std::string& expected, const std::string& what) {
   EXPECT_EQ(r.exit_code, 1) << what << "\n" << r.output;
@@ -38,8 +27,8 @@ void ExpectOneLineError(const RunResult& r, const std::string& expected, const s
 
 TEST(BadInput, ConfigOnAPipeIsReadOnce) {
   // the vehicle file's first pass used to consume the pipe; the second read nothing
-  const RunResult r =
-      Shell("printf '[run]\\nseed = 7\\n' | " + kTimeout + kBinary + " config --config /dev/stdin");
+  const RunResult r = RunShell("printf '[run]\\nseed = 7\\n' | " + kTimeout + kBinary +
+                               " config --config /dev/stdin");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("seed = 7 "), std::string::npos) << r.output;
 }
@@ -50,8 +39,8 @@ TEST(BadInput, ConfigOnAFifoIsReadOnce) {
   fs::create_directories(dir);
   const fs::path fifo = dir / "scenario.fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const RunResult r = Shell("printf '[run]\\nseed = 9\\n' > " + fifo.string() + " & " + kTimeout +
-                            kBinary + " config --config " + fifo.string());
+  const RunResult r = RunShell("printf '[run]\\nseed = 9\\n' > " + fifo.string() + " & " +
+                               kTimeout + kBinary + " config --config " + fifo.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("seed = 9 "), std::string::npos) << r.output;
   fs::remove_all(dir);
@@ -64,11 +53,11 @@ TEST(BadInput, DelayTraceOnAFifoIsReadOnce) {
   const fs::path fifo = dir / "trace.fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const fs::path out = dir / "run";
-  const RunResult r = Shell("printf 'delay_s\\n0.2\\n0.25\\n' > " + fifo.string() + " & " +
-                            kTimeout + kBinary + " run --mode delay-lookahead --speed 20 --track " +
-                            kShort.string() + " --set delay.downlink.kind=trace" +
-                            " --set delay.downlink.trace_file=" + fifo.string() +
-                            " --set run.max_time_s=1 --out " + out.string());
+  const RunResult r = RunShell(
+      "printf 'delay_s\\n0.2\\n0.25\\n' > " + fifo.string() + " & " + kTimeout + kBinary +
+      " run --mode delay-lookahead --speed 20 --track " + kShort.string() +
+      " --set delay.downlink.kind=trace" + " --set delay.downlink.trace_file=" + fifo.string() +
+      " --set run.max_time_s=1 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "summary.json"));
   fs::remove_all(dir);
@@ -132,6 +121,9 @@ TEST(BadInput, SizesHaveLimits) {
 }
 
 TEST(BadInput, OutOfMemoryNamesTheCommand) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow memory: no ulimit -v applies";
+#endif
   // the longest track allowed at the finest spacing (1e6 samples) under a 400 MB address space
   const fs::path dir = FreshDir("bad_alloc");
   fs::create_directories(dir);
@@ -139,8 +131,8 @@ TEST(BadInput, OutOfMemoryNamesTheCommand) {
                                       "[[segment]]\nregion = \"A\"\ntype = \"straight\"\n"
                                       "length_m = 5000\n";
   const RunResult r =
-      Shell("ulimit -v 400000; " + kBinary + " track --track " + (dir / "long.toml").string() +
-            " --set track.sample_spacing_m=0.005 --out " + (dir / "out").string());
+      RunShell("ulimit -v 400000; " + kBinary + " track --track " + (dir / "long.toml").string() +
+               " --set track.sample_spacing_m=0.005 --out " + (dir / "out").string());
   ExpectOneLineError(r, "teleopsim: error: track: out of memory", "ulimit -v");
   EXPECT_FALSE(fs::exists(dir / "out"));
   fs::remove_all(dir);
@@ -196,7 +188,7 @@ TEST(BadInput, WriteErrorsNameThePathAndTheReason) {
   // a file size limit makes writing fail with EFBIG as a full disk would with ENOSPC
   const fs::path out = FreshDir("write_error");
   const RunResult r =
-      Shell("trap '' XFSZ; ulimit -f 64; " + kBinary + " track --out " + out.string());
+      RunShell("trap '' XFSZ; ulimit -f 64; " + kBinary + " track --out " + out.string());
   ExpectOneLineError(r, "File too large", "ulimit -f");
   EXPECT_NE(r.output.find(out.string()), std::string::npos) << r.output;
 }

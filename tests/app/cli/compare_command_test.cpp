@@ -56,7 +56,13 @@ TEST(CompareCommand, RunsOnDifferentTracksOrMissingOnesAreErrors) {
   std::filesystem::create_directories(empty);
   r = RunTeleopsim("compare " + empty.string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.output.find("summary.json: missing"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("manifest.json is missing"), std::string::npos) << r.output;
+  // a run directory whose file changed since the run is refused too (issue 16, defect 3)
+  std::filesystem::resize_file(a / "timeseries.csv", 1000);
+  r = RunTeleopsim("compare " + a.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("timeseries.csv does not match manifest.json"), std::string::npos)
+      << r.output;
 }
 
 }  // namespace

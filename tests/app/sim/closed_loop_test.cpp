@@ -97,15 +97,23 @@ TEST(ClosedLoop, DelayModesLogTransitAndAge) {
   EXPECT_LE(max_age, 0.300 + 1.0 / 30.0 + 1e-6);
 }
 
+// The short track with ice on the curve of A; `region_a_only`: A alone, so it is the last region.
+physics::Track IcyShortTrack(bool region_a_only) {
+  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
+  if (region_a_only) {
+    def.regions = {"A"};
+    def.segments.resize(4);
+  }
+  for (int seg : {1, 2, 3})
+    def.segments[seg].mu = kIce;
+  return physics::Track(def);
+}
+
 TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
   const Fixture f;
   // ice on the curve of A: the car slides wide off the road; B and C have their normal grip
-  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
-  for (int seg : {1, 2, 3})
-    def.segments[seg].mu = kIce;
-  const physics::Track icy(def);
   const RunSettings s = f.Settings("delay-lookahead", 20, 1);
-  const RunResult r = RunClosedLoop(icy, f.vehicle, s, false);
+  const RunResult r = RunClosedLoop(IcyShortTrack(false), f.vehicle, s, false);
   EXPECT_GT(r.regions[0].max_cte_m, s.reset_cte_m);
   EXPECT_EQ(r.resets, 1);
   EXPECT_TRUE(r.regions[0].reset);
@@ -122,14 +130,8 @@ TEST(ClosedLoop, ACarThatSlidesWideInTheLastRegionIsReset) {
   const Fixture f;
   // region A alone (it is the last), its curve icy: the car slides wide off the road in the last
   // region of the run, which must count as a reset there, as anywhere else (issue 16, defect 0)
-  physics::TrackDef def = physics::LoadTrackDef(kData / "short.toml");
-  def.regions = {"A"};
-  def.segments.resize(4);
-  for (int seg : {1, 2, 3})
-    def.segments[seg].mu = kIce;
-  const physics::Track icy(def);
   const RunSettings s = f.Settings("delay-lookahead", 20, 1);
-  const RunResult r = RunClosedLoop(icy, f.vehicle, s, false);
+  const RunResult r = RunClosedLoop(IcyShortTrack(true), f.vehicle, s, false);
   EXPECT_GT(r.regions[0].max_cte_m, s.reset_cte_m);
   EXPECT_EQ(r.resets, 1);
   EXPECT_TRUE(r.regions[0].reset);

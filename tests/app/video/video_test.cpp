@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
+#include <string.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -135,7 +137,9 @@ TEST_F(VideoRun, RenderRedrawsTheRunWithTheSameFrameCount) {
             kMinDistinctColors);
 }
 
-TEST_F(VideoRun, RenderNamesTheFileLineAndColumnOfAMalformedTimeseries) {
+// An altered timeseries (here line 3's x made "abc") is refused by the run's manifest before it
+// is parsed; the parser's file:line:column messages are TimeseriesReader's test.
+TEST_F(VideoRun, RenderRefusesAnAlteredTimeseries) {
   ASSERT_EQ(run_.exit_code, 0) << run_.output;
   const fs::path copy = FreshDir("video_malformed");
   fs::copy(dir_, copy, fs::copy_options::recursive);
@@ -148,15 +152,12 @@ TEST_F(VideoRun, RenderNamesTheFileLineAndColumnOfAMalformedTimeseries) {
   for (int comma = 0; comma < 3; ++comma) {
     at = text.find(',', at) + 1;
   }
-  const int column = static_cast<int>(at - text.rfind('\n', at));
   text.replace(at, text.find(',', at) - at, "abc");
   std::ofstream(copy / "timeseries.csv") << text;
   const RunResult r =
       RunTeleopsim("render " + copy.string() + " --video " + (copy / "again.mp4").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find((copy / "timeseries.csv").string() + ":3:" + std::to_string(column) +
-                          ": column 'x': 'abc'"),
-            std::string::npos)
+  EXPECT_NE(r.output.find("timeseries.csv does not match manifest.json"), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(copy / "again.mp4"));
 }
@@ -199,42 +200,72 @@ TEST(VideoOptions, MissingFfmpegFailsBeforeAnyWork) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(VideoOptions, SigintClosesThePlayableVideoAndSaysWhereItStopped) {
-  const fs::path out = FreshDir("video_sigint");
-  const fs::path log = FreshDir("video_sigint_log");
-  fs::create_directories(log);
-  // the paper track: long enough to be interrupted well before its end
-  std::vector<std::string> args = {TELEOPSIM_BINARY, "run",   "--mode",    "delay-stanley",
-                                   "--video",        "--fps", "10",        "--size",
-                                   "320x180",        "--out", out.string()};
-  std::vector<char*> argv;
-  for (std::string& a : args) {
-    argv.push_back(a.data());
+// The staging directory of a run into `out` (run_directory.h), once it exists.
+std::optional<fs::path> Staging(const fs::path& out) {
+  std::string prefix = out.filename().string();
+  prefix.insert(prefix.begin(), '.');  // piecewise: GCC 12's -Wrestrict misfires on a+b+c
+  prefix.append(".partial-");
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(out.parent_path(), ec)) {
+    if (e.path().filename().string().rfind(prefix, 0) == 0)
+      return e.path();
   }
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  const std::string log_file = (log / "output.txt").string();
-  posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = -1;
-  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
-  // ffmpeg's log appears once the video is open; then give it some frames
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (!fs::exists(out / "video.tmp.mp4.log") && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return std::nullopt;
+}
+
+// SIGINT, SIGTERM and SIGHUP alike (issue 16, defect 9): the video is closed playable and kept
+// in OUT.interrupted, no run directory and no temporary file are left, the exit code says which.
+TEST(VideoOptions, AStopSignalClosesThePlayableVideoAndSaysWhereItStopped) {
+  for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    const fs::path out = FreshDir("video_signal");
+    fs::path kept = out;
+    kept += ".interrupted";
+    fs::remove_all(kept);
+    const fs::path log = FreshDir("video_signal_log");
+    fs::create_directories(log);
+    // the paper track: long enough to be interrupted well before its end
+    std::vector<std::string> args = {TELEOPSIM_BINARY, "run",   "--mode",    "delay-stanley",
+                                     "--video",        "--fps", "10",        "--size",
+                                     "320x180",        "--out", out.string()};
+    std::vector<char*> argv;
+    for (std::string& a : args) {
+      argv.push_back(a.data());
+    }
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    const std::string log_file = (log / "output.txt").string();
+    posix_spawn_file_actions_addopen(&actions, 1, log_file.c_str(), O_WRONLY | O_CREAT, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = -1;
+    ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+    // ffmpeg has written the first encoded bytes of the video: frames have gone through
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    std::error_code ec;
+    auto encoding = [&] {
+      const std::optional<fs::path> staging = Staging(out);
+      return staging && fs::file_size(*staging / "video.tmp.mp4", ec) > 0 && !ec;
+    };
+    while (!encoding() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    kill(pid, signal_number);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    const std::string output = Slurp(log_file);
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number) << output;
+    EXPECT_NE(
+        output.find(std::string("interrupted by SIG") + sigabbrev_np(signal_number) + " at t = "),
+        std::string::npos)
+        << output;
+    EXPECT_GT(Probe(kept / "video.mp4").frames, 0) << output;
+    EXPECT_FALSE(fs::exists(kept / "video.tmp.mp4")) << output;
+    EXPECT_FALSE(fs::exists(out)) << "not a finished run";
+    EXPECT_FALSE(Staging(out).has_value()) << "no staging directory left";
+    fs::remove_all(kept);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
-  kill(pid, SIGINT);
-  int status = 0;
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  const std::string output = Slurp(log_file);
-  ASSERT_TRUE(WIFEXITED(status)) << output;
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT) << output;
-  EXPECT_NE(output.find("interrupted at t = "), std::string::npos) << output;
-  EXPECT_GT(Probe(out / "video.mp4").frames, 0) << output;
-  EXPECT_FALSE(fs::exists(out / "summary.json"));  // not a finished run
 }
 
 TEST(TimeseriesReader, NamesTheLineAndColumnOfAMalformedField) {
