@@ -29,6 +29,19 @@ FrameHook StopHook() {
   return hook;
 }
 
+// A --video FILE inside the run directory is written in its staging directory, which the swap
+// puts in place; elsewhere it is written where it was asked.
+VideoOptions InStaging(VideoOptions video, const RunDirectoryWriter& directory) {
+  if (video.video && !video.video->empty()) {
+    const std::filesystem::path inside = std::filesystem::absolute(*video.video)
+                                             .lexically_normal()
+                                             .lexically_relative(directory.dir());
+    if (!inside.empty() && *inside.begin() != "..")
+      video.video = directory.staging() / inside;
+  }
+  return video;
+}
+
 // --realtime without a value: a solve may take the NMPC's whole 50 Hz period.
 constexpr const char* kDefaultRealtimeDeadline_ms = "20";
 
@@ -79,7 +92,8 @@ int Run(const RunOptions& o) {
 
   std::optional<FrameWriter> frames;
   if (o.video.any()) {
-    frames.emplace(o.video, directory.staging(), track, vehicle, settings.mode.name);
+    frames.emplace(InStaging(o.video, directory), directory.staging(), track, vehicle,
+                   settings.mode.name);
     frames->ShowAs(o.out);
   }
   const FrameHook hook = frames ? frames->Hook() : StopHook();

@@ -121,6 +121,16 @@ TEST(RunDirectory, ARerunOfAnotherModeLeavesNoFileOfTheFirst) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_FALSE(fs::exists(out / "nmpc.csv"));
   EXPECT_EQ(VerifyError(out), "");
+  // a video asked inside the run directory is part of it, in its manifest
+  const testing_cli::RunResult video =
+      RunTeleopsim("run --mode nodelay-stanley --video " + (out / "clip.mp4").string() +
+                   " --fps 5 --size 160x90" + common);
+  ASSERT_EQ(video.exit_code, 0) << video.output;
+  EXPECT_NE(video.output.find("wrote video " + (out / "clip.mp4").string()), std::string::npos)
+      << video.output;
+  EXPECT_GT(fs::file_size(out / "clip.mp4"), 0u);
+  EXPECT_NE(Slurp(out / "manifest.json").find("\"clip.mp4\""), std::string::npos);
+  EXPECT_EQ(VerifyError(out), "");
   // --out on a directory that is not a run's is refused and left alone
   const fs::path mine = FreshDir("rundir_cli_mine");
   fs::create_directories(mine);
