@@ -315,10 +315,11 @@ int Sweep(const SweepOptions& o) {
   });
   progress.Finish();
   if (outcome.stop_signal != 0) {
-    std::fprintf(stderr,
-                 "teleopsim: sweep %s: %d run(s) unfinished, %d failed; summary.csv not "
-                 "written; the same command resumes it\n",
-                 Interrupted(0.0, outcome.stop_signal).what(), outcome.unfinished, outcome.failed);
+    std::fprintf(
+        stderr,
+        "teleopsim: sweep interrupted by %s: %d run(s) unfinished, %d failed; summary.csv not "
+        "written; the same command resumes it\n",
+        StopSignals::Name(outcome.stop_signal).c_str(), outcome.unfinished, outcome.failed);
     return StopSignals::ExitCode(outcome.stop_signal);
   }
   if (outcome.failed > 0) {

@@ -24,7 +24,7 @@ extern "C" void OnStopSignal(int signal_number) {
 }  // namespace
 
 Interrupted::Interrupted(double t_s, int signal_number)
-    : std::runtime_error(std::string("interrupted by SIG") + sigabbrev_np(signal_number)),
+    : std::runtime_error("interrupted by " + StopSignals::Name(signal_number)),
       t_s_(t_s),
       signal_number_(signal_number) {}
 
@@ -53,6 +53,10 @@ StopSignals::~StopSignals() {
       sigaction(kStopSignals[i], &g_previous[i], nullptr);
     g_installed[i] = false;
   }
+}
+
+std::string StopSignals::Name(int signal_number) {
+  return std::string("SIG") + sigabbrev_np(signal_number);
 }
 
 int StopSignals::Received() {

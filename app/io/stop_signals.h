@@ -7,6 +7,7 @@
 // outermost installs the handlers and restores the previous ones. One thread only.
 
 #include <stdexcept>
+#include <string>
 
 namespace teleopsim::app {
 
@@ -33,6 +34,8 @@ class StopSignals {
 
   // The first stop signal that arrived, or 0.
   static int Received();
+  // "SIGTERM" for SIGTERM.
+  static std::string Name(int signal_number);
   // The shell's convention for a death by that signal: 128 + its number.
   static int ExitCode(int signal_number) { return 128 + signal_number; }
 };
