@@ -7,9 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <sstream>
 #include <string>
+
+#include "tests/scratch_dir.h"
 
 namespace teleopsim::testing_cli {
 
@@ -50,18 +51,8 @@ inline std::string FirstLine(const fs::path& file) {
   return line;
 }
 
-// The scratch root of this build tree's tests: two checkouts, or the release and asan suites,
-// running at once never share a directory.
-inline fs::path TestRoot() {
-  static const fs::path root =
-      fs::path(testing::TempDir()) /
-      ("teleopsim-" + std::to_string(std::hash<std::string>{}(TELEOPSIM_BINARY)));
-  fs::create_directories(root);
-  return root;
-}
-
 inline fs::path FreshDir(const std::string& name) {
-  const fs::path dir = TestRoot() / ("cli_" + name);
+  const fs::path dir = testing_files::ScratchDir() / ("cli_" + name);
   fs::remove_all(dir);
   return dir;
 }

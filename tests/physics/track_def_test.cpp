@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "physics/track.h"
+#include "tests/scratch_dir.h"
 
 namespace teleopsim::physics {
 namespace {
@@ -129,7 +130,7 @@ std::vector<BadFile> BadFiles() {
 }
 
 TEST(TrackDef, EachBadFileGetsItsMessage) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "bad_tracks";
+  const std::filesystem::path dir = testing_files::ScratchDir() / "bad_tracks";
   std::filesystem::create_directories(dir);
   const auto cases = BadFiles();
   ASSERT_GE(cases.size(), 10u);

@@ -96,7 +96,7 @@ TEST(TrackCommand, BadInputFailsBeforeWritingAnything) {
     std::string args;
     std::string expected;
   };
-  const fs::path bad_track = fs::path(testing::TempDir()) / "bad_track.toml";
+  const fs::path bad_track = teleopsim::testing_files::ScratchDir() / "bad_track.toml";
   std::ofstream(bad_track) << "name = \"x\"\nwidth_m = -1.0\nregions = [\"A\"]\n";
   for (const Case& c : std::vector<Case>{
            {"--set vehicle.steering.ratio=-3", "vehicle.steering.ratio"},

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "render/png_sink.h"
+#include "tests/scratch_dir.h"
 
 namespace teleopsim {
 namespace {
@@ -33,7 +34,7 @@ Output Shell(const std::string& command) {
 constexpr int kWidth = 1600, kHeight = 900, kSidebar = 420;
 
 render::Image Smoke(const std::string& name, const std::string& extra) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "gui_smoke";
+  const std::filesystem::path dir = testing_files::ScratchDir() / "gui_smoke";
   std::filesystem::create_directories(dir);
   const std::filesystem::path png = dir / (name + ".png");
   std::filesystem::remove(png);
