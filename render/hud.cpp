@@ -30,26 +30,24 @@ ImU32 ToImU32(Rgba c) {
   return IM_COL32(c.r, c.g, c.b, c.a);
 }
 
-struct Item {
-  const char* label;
-  char value[48];
-};
+// every value is cut to what fits this buffer, as the HUD has always drawn it
+constexpr std::size_t kValueChars = 48;
 
-Item MakeItem(const char* label, const char* format, double value) {
-  Item item{label, {}};
-  std::snprintf(item.value, sizeof(item.value), format, value);
-  return item;
+TelemetryItem MakeItem(const char* label, const char* format, double value) {
+  char buffer[kValueChars];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return {label, buffer};
 }
 
-Item MakeTextItem(const char* label, const std::string& text) {
-  Item item{label, {}};
-  std::snprintf(item.value, sizeof(item.value), "%s", text.empty() ? "-" : text.c_str());
-  return item;
+TelemetryItem MakeTextItem(const char* label, const std::string& text) {
+  char buffer[kValueChars];
+  std::snprintf(buffer, sizeof(buffer), "%s", text.empty() ? "-" : text.c_str());
+  return {label, buffer};
 }
 
-float ItemWidth(const Item& item) {
-  return ImGui::CalcTextSize(item.label).x + ImGui::GetStyle().ItemInnerSpacing.x +
-         ImGui::CalcTextSize(item.value).x;
+float ItemWidth(const TelemetryItem& item) {
+  return ImGui::CalcTextSize(item.label.c_str()).x + ImGui::GetStyle().ItemInnerSpacing.x +
+         ImGui::CalcTextSize(item.value.c_str()).x;
 }
 
 void PlaceWindow(ImVec2 pos, ImVec2 size) {
@@ -59,23 +57,7 @@ void PlaceWindow(ImVec2 pos, ImVec2 size) {
 
 // Telemetry items flowed left to right across the top, wrapping at the display width.
 void TelemetryBar(const FrameScene& frame) {
-  const HudValues& h = frame.hud;
-  std::vector<Item> items = {
-      MakeTextItem("mode", h.mode),
-      MakeTextItem("region", h.region),
-      MakeItem("t", "%.2f s", frame.t),
-      MakeItem("V_ref", "%.1f km/h", h.v_ref_mps * kKmhPerMps),
-      MakeItem("speed", "%.1f km/h", h.speed_mps * kKmhPerMps),
-      MakeItem("steer", "%+.1f deg", h.steering_wheel_rad * 180.0 / std::numbers::pi),
-      MakeItem("tau1", "%.0f ms", h.tau1_s * 1000.0),
-      MakeItem("tau2", "%.0f ms", h.tau2_s * 1000.0),
-      MakeItem("cte", "%+.2f m", h.cross_track_error_m),
-  };
-  if (h.lateral_capacity_mps2) {
-    items.push_back(std::isfinite(*h.lateral_capacity_mps2)
-                        ? MakeItem("grip", "%.1f m/s^2", *h.lateral_capacity_mps2)
-                        : MakeTextItem("grip", "off"));
-  }
+  const std::vector<TelemetryItem> items = TelemetryItems(frame);
   const ImGuiStyle& style = ImGui::GetStyle();
   const float display_w = ImGui::GetIO().DisplaySize.x;
   const float gap = kItemGap_em * ImGui::GetFontSize();
@@ -103,9 +85,9 @@ void TelemetryBar(const FrameScene& frame) {
     if (i > 0 && !new_line[i]) {
       ImGui::SameLine(0.0F, gap);
     }
-    ImGui::TextColored(kLabelColor, "%s", items[i].label);
+    ImGui::TextColored(kLabelColor, "%s", items[i].label.c_str());
     ImGui::SameLine(0.0F, style.ItemInnerSpacing.x);
-    ImGui::TextUnformatted(items[i].value);
+    ImGui::TextUnformatted(items[i].value.c_str());
   }
   ImGui::End();
 }
@@ -188,6 +170,27 @@ void Legend(const FrameScene& frame) {
 }
 
 }  // namespace
+
+std::vector<TelemetryItem> TelemetryItems(const FrameScene& frame) {
+  const HudValues& h = frame.hud;
+  std::vector<TelemetryItem> items = {
+      MakeTextItem("mode", h.mode),
+      MakeTextItem("region", h.region),
+      MakeItem("t", "%.2f s", frame.t),
+      MakeItem("V_ref", "%.1f km/h", h.v_ref_mps * kKmhPerMps),
+      MakeItem("speed", "%.1f km/h", h.speed_mps * kKmhPerMps),
+      MakeItem("steer", "%+.1f deg", h.steering_wheel_rad * 180.0 / std::numbers::pi),
+      MakeItem("tau1", "%.0f ms", h.tau1_s * 1000.0),
+      MakeItem("tau2", "%.0f ms", h.tau2_s * 1000.0),
+      MakeItem("cte", "%+.2f m", h.cross_track_error_m),
+  };
+  if (h.lateral_capacity_mps2) {
+    items.push_back(std::isfinite(*h.lateral_capacity_mps2)
+                        ? MakeItem("grip", "%.1f m/s^2", *h.lateral_capacity_mps2)
+                        : MakeTextItem("grip", "off"));
+  }
+  return items;
+}
 
 float AutoHudFontPx(int framebuffer_height) {
   return kBaseFont_px * std::max(1.0F, std::round(static_cast<float>(framebuffer_height) / 720.0F));

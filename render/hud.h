@@ -33,6 +33,17 @@ HudFonts AddHudFonts(ImFontAtlas* atlas, float text_px);
 // Compact translucent dark style scaled for a text height.
 void ApplyHudStyle(ImGuiStyle* style, float text_px);
 
+// One item of the telemetry panel exactly as drawn: its label and its formatted value.
+struct TelemetryItem {
+  std::string label;  // e.g. "speed"
+  std::string value;  // e.g. "25.4 km/h"
+
+  friend bool operator==(const TelemetryItem&, const TelemetryItem&) = default;
+};
+// The telemetry panel's items for a frame, in drawing order: mode, region, t, V_ref, speed,
+// steer (steering wheel), tau1, tau2, cte, and grip when the frame has a capacity estimate.
+std::vector<TelemetryItem> TelemetryItems(const FrameScene& frame);
+
 // Builds the HUD windows in the current ImGui frame (between NewFrame and Render).
 void BuildHud(const FrameScene& frame, const HudConfig& config, const HudFonts& fonts);
 

@@ -1,8 +1,8 @@
 teleopsim_add_test(render_test
   golden.cpp
+  hud_text_test.cpp
   image_compare_test.cpp
   png_sink_test.cpp
-  render_golden_test.cpp
   render_test.cpp
   test_scene.cpp
   video_sink_test.cpp
