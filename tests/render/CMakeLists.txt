@@ -3,6 +3,7 @@ teleopsim_add_test(render_test
   hud_text_test.cpp
   image_compare_test.cpp
   png_sink_test.cpp
+  render_probe_test.cpp
   render_test.cpp
   test_scene.cpp
   video_sink_test.cpp
