@@ -1,8 +1,10 @@
 teleopsim_add_test(render_test
   golden.cpp
+  golden_test.cpp
   hud_text_test.cpp
   image_compare_test.cpp
   png_sink_test.cpp
+  render_golden_test.cpp
   render_probe_test.cpp
   render_test.cpp
   test_scene.cpp

@@ -15,10 +15,8 @@ const std::filesystem::path kGoldenDir = TELEOPSIM_GOLDEN_DIR;
 const std::filesystem::path kFailureDir = TELEOPSIM_RENDER_ARTIFACT_DIR;
 constexpr int kDiffGain = 16;  // a one-step difference shows as 16 levels
 
-bool UpdateRequested() {
-  const char* v = std::getenv("UPDATE_GOLDENS");
-  return v != nullptr && std::string(v) == "1";
-}
+constexpr const char* kUpdateHowTo =
+    "UPDATE_GOLDENS=1 UPDATE_GOLDENS_CONFIRM=yes (then review the new images before committing)";
 
 std::string RendererText() {
   const GlInfo info = CurrentGlInfo();
@@ -34,19 +32,39 @@ std::string ReadText(const std::filesystem::path& path) {
 
 }  // namespace
 
+GoldenAction GoldenActionFor(const char* update, const char* confirm) {
+  const std::string u = update == nullptr ? "" : update;
+  if (u.empty() || u == "0") {
+    return GoldenAction::kCompare;
+  }
+  const bool confirmed = confirm != nullptr && std::string(confirm) == "yes";
+  return u == "1" && confirmed ? GoldenAction::kRewrite : GoldenAction::kRefuse;
+}
+
 ::testing::AssertionResult MatchesGolden(const Image& actual, const std::string& name,
                                          const CompareTolerance& tolerance) {
   const std::filesystem::path golden = kGoldenDir / (name + ".png");
-  if (UpdateRequested()) {
-    WritePng(golden, actual);
-    std::ofstream(kGoldenDir / "RENDERER.txt") << RendererText();
-    return ::testing::AssertionSuccess() << "rewrote " << golden;
+  const char* update = std::getenv("UPDATE_GOLDENS");
+  const char* confirm = std::getenv("UPDATE_GOLDENS_CONFIRM");
+  switch (GoldenActionFor(update, confirm)) {
+    case GoldenAction::kCompare:
+      break;
+    case GoldenAction::kRefuse:
+      return ::testing::AssertionFailure()
+             << "UPDATE_GOLDENS=" << update
+             << " with UPDATE_GOLDENS_CONFIRM=" << (confirm == nullptr ? "(unset)" : confirm)
+             << ": refusing to rewrite " << golden
+             << " and refusing to compare; to rewrite the goldens run with " << kUpdateHowTo;
+    case GoldenAction::kRewrite:
+      WritePng(golden, actual);
+      std::ofstream(kGoldenDir / "RENDERER.txt") << RendererText();
+      return ::testing::AssertionSuccess() << "rewrote " << golden;
   }
   if (!std::filesystem::exists(golden)) {
     const ComparisonFiles files = WriteComparisonImages(kFailureDir, name, actual, Image(), 1);
     return ::testing::AssertionFailure()
-           << "missing golden " << golden << " (actual image: " << files.actual
-           << "); run with UPDATE_GOLDENS=1 to create it";
+           << "missing golden " << golden << " (actual image: " << files.actual << "); run with "
+           << kUpdateHowTo << " to create it";
   }
   const Image expected = ReadPng(golden);
   const CompareResult r = CompareImages(actual, expected, tolerance);
