@@ -1,10 +1,14 @@
 // End to end: videos, frames and snapshots of `teleopsim run`, the re-render of `teleopsim render`,
 // their checks before any work, SIGINT, and the timeseries reader's error messages.
+#include <errno.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <string.h>
+#include <sys/inotify.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,7 +18,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <thread>
 
 #include "app/io/timeseries_reader.h"
 #include "physics/units.h"
@@ -213,6 +216,56 @@ std::optional<fs::path> Staging(const fs::path& out) {
   return std::nullopt;
 }
 
+// Waits for the child `pid`, writing a run into `out`, to have sent encoded bytes to the video
+// in its staging directory, without polling: inotify reports what is created in out's parent
+// (the staging directory appearing) and written in the staging directory (ffmpeg's output), and
+// the condition is checked again after each event and after each new watch, so none is missed.
+// The child's exit ends the wait at once (a pidfd); `timeout` only bounds a hung child. Returns
+// whether the video had bytes.
+bool AwaitEncodedBytes(const fs::path& out, pid_t pid, std::chrono::seconds timeout) {
+  const int events = inotify_init1(IN_CLOEXEC);
+  const int exited = static_cast<int>(syscall(SYS_pidfd_open, pid, 0));
+  if (events < 0 || exited < 0) {
+    ADD_FAILURE() << "inotify or pidfd: " << strerror(errno);
+    return false;
+  }
+  inotify_add_watch(events, out.parent_path().c_str(), IN_CREATE | IN_MOVED_TO | IN_ONLYDIR);
+  bool watching_staging = false;
+  bool ready = false;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const std::optional<fs::path> staging = Staging(out);
+    if (staging && !watching_staging) {
+      inotify_add_watch(events, staging->c_str(), IN_CREATE | IN_MODIFY | IN_ONLYDIR);
+      watching_staging = true;
+    }
+    std::error_code ec;
+    if (staging && fs::file_size(*staging / "video.tmp.mp4", ec) > 0 && !ec) {
+      ready = true;
+      break;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+        deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      break;
+    }
+    pollfd fds[2] = {{events, POLLIN, 0}, {exited, POLLIN, 0}};
+    if (poll(fds, 2, static_cast<int>(left.count())) < 0 && errno != EINTR) {
+      break;
+    }
+    if ((fds[1].revents & POLLIN) != 0) {
+      break;  // the child ended before writing any video
+    }
+    if ((fds[0].revents & POLLIN) != 0) {
+      alignas(inotify_event) char buffer[4096];
+      [[maybe_unused]] const ssize_t n = read(events, buffer, sizeof buffer);  // drain
+    }
+  }
+  close(exited);
+  close(events);
+  return ready;
+}
+
 // SIGINT, SIGTERM and SIGHUP alike (issue 16, defect 9): the video is closed playable and kept
 // in OUT.interrupted, no run directory and no temporary file are left, the exit code says which.
 TEST(VideoOptions, AStopSignalClosesThePlayableVideoAndSaysWhereItStopped) {
@@ -240,15 +293,13 @@ TEST(VideoOptions, AStopSignalClosesThePlayableVideoAndSaysWhereItStopped) {
     pid_t pid = -1;
     ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&actions);
-    // ffmpeg has written the first encoded bytes of the video: frames have gone through
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    std::error_code ec;
-    auto encoding = [&] {
-      const std::optional<fs::path> staging = Staging(out);
-      return staging && fs::file_size(*staging / "video.tmp.mp4", ec) > 0 && !ec;
-    };
-    while (!encoding() && std::chrono::steady_clock::now() < deadline) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // ffmpeg has written the first encoded bytes of the video: frames have gone through.
+    // Measured 0.8-1.3 s on a loaded 2-core machine; the timeout only bounds a hung child.
+    if (!AwaitEncodedBytes(out, pid, std::chrono::seconds(120))) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+      FAIL() << "no encoded video bytes before the child ended or 120 s passed:\n"
+             << Slurp(log_file);
     }
     kill(pid, signal_number);
     int status = 0;
