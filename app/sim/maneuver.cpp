@@ -239,7 +239,7 @@ nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const Maneu
         return s.t > 5.0 && s.accel_H.y() < 0.9 * ay_max;
       });
   // linear range 0.1-0.4 g: understeer gradient (road wheel) and roll gradient
-  std::vector<double> ay_g, delta_deg, roll_deg, ay_all;
+  std::vector<double> ay_g, delta_deg, roll_deg, ay_all, transfer_front, transfer_rear;
   for (const VehicleState& s : run.samples()) {
     ay_all.push_back(s.accel_H.y());
     const double g = s.accel_H.y() / kGravity;
@@ -248,6 +248,10 @@ nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const Maneu
       // the driver's input through the overall ratio, as ISO 4138 (compliance is part of the car)
       delta_deg.push_back(s.steer_wheel / p.steering.ratio * kDegPerRad);
       roll_deg.push_back(s.roll * kDegPerRad);
+      // lateral load transfer of each axle: the load each outer (right) wheel gains, N
+      const auto& w = s.wheels;
+      transfer_front.push_back(0.5 * (w[physics::kFR].fz - w[physics::kFL].fz));
+      transfer_rear.push_back(0.5 * (w[physics::kRR].fz - w[physics::kRL].fz));
     }
   }
   // the peak of a 0.5 s moving mean, so one noisy sample does not set it
@@ -268,6 +272,8 @@ nlohmann::ordered_json SteadyCircle(const physics::VehicleParams& p, const Maneu
   out["max_ay_over_mu_g"] = peak / kGravity;
   out["samples_in_linear_range"] = ay_g.size();
   out["state_hash"] = Hex(run.vehicle().StateHash());
+  out["front_load_transfer_n_per_g"] = Slope(ay_g, transfer_front);
+  out["rear_load_transfer_n_per_g"] = Slope(ay_g, transfer_rear);
   return out;
 }
 

@@ -18,6 +18,7 @@ teleopsim_add_test(app_test
   sim/human_mode_test.cpp
   sim/maneuver_test.cpp
   sim/region_rules_test.cpp
+  sim/vehicle_reference.cpp
   video/video_test.cpp
   LIBS teleopsim_cli)
 add_dependencies(app_test teleopsim)

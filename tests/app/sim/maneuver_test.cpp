@@ -9,9 +9,14 @@
 #include "app/config/config_keys.h"
 #include "app/config/data_dir.h"
 #include "app/config/vehicle_keys.h"
+#include "physics/units.h"
+#include "tests/app/sim/vehicle_reference.h"
 
 namespace teleopsim::app {
 namespace {
+
+using units::kDegPerRad;
+using units::kGravity;
 
 // Acceptance bands from the issue; the model's measured values are in the comments.
 constexpr double kStaticLoadTolerance = 0.01;  // measured 0.004 %
@@ -55,23 +60,97 @@ TEST(Maneuver, BrakingDistancePerMu) {
   }
 }
 
-TEST(Maneuver, SteadyCircleUndersteerAndLimit) {
-  const auto r = Result(RunManeuver("steady-circle", Sedan(), {}));
-  const double k = r["understeer_gradient_deg_per_g"];
-  EXPECT_GE(k, 1.5);
-  EXPECT_LE(k, 3.5);
+// Understeer: the linear single-track prediction from the car's own parameters,
+// K = m_f / Cf - m_r / Cr + c m_f with the tyre's B C D at the static wheel loads and the front
+// compliance steer c (the model has no roll steer). Measured 2.49 deg/g against 2.16 deg/g
+// (+15 %: the load transfer on a load-sensitive tyre, which the linear model leaves out, adds
+// ~0.13 deg/g); the issue's +-20 %. Half the front cornering stiffness reads ~5.5 deg/g.
+TEST(Maneuver, SteadyCircleUndersteerIsTheLinearPrediction) {
+  constexpr double kUndersteerTol = 0.20;
+  const physics::VehicleParams car = Sedan();
+  const auto r = Result(RunManeuver("steady-circle", car, {}));
+  const double predicted =
+      reference::UndersteerGradient(reference::SingleTrackOf(car)) * kGravity * kDegPerRad;
+  EXPECT_NEAR(r["understeer_gradient_deg_per_g"].get<double>() / predicted, 1.0, kUndersteerTol)
+      << r["understeer_gradient_deg_per_g"] << " vs " << predicted << " deg/g";
+  // the issue's band for the limit: 0.8-1.0 mu g (measured 0.98)
   EXPECT_GE(r["max_ay_over_mu_g"].get<double>(), 0.8);
   EXPECT_LE(r["max_ay_over_mu_g"].get<double>(), 1.0);
-  // the front anti-roll bar: ~4-5 deg/g expected
-  EXPECT_GT(r["roll_gradient_deg_per_g"].get<double>(), 3.0);
-  EXPECT_LT(r["roll_gradient_deg_per_g"].get<double>(), 6.0);
 }
 
-TEST(Maneuver, StepSteerResponseTime) {
-  const auto r = Result(RunManeuver("step-steer", Sedan(), {}));
-  EXPECT_GE(r["response_time_s"].get<double>(), 0.1);
-  EXPECT_LE(r["response_time_s"].get<double>(), 0.35);
-  EXPECT_GT(r["steady_ay_mps2"].get<double>(), 3.0);
+// Roll and lateral load transfer per axle against the roll-stiffness split (vehicle_reference.h:
+// springs plus bar in series with the tyres per axle, roll centre at the ground, the body swinging
+// about its wheel centres): 5.00 deg/g, 3531 / 2526 N/g front / rear. Measured 4.98 deg/g and
+// 3544 / 2538 N/g (-0.5 %, +0.4 %, +0.5 %); bound 3 %. Swapped bars take 26 % off the front.
+TEST(Maneuver, SteadyCircleLoadTransferFollowsTheRollStiffness) {
+  constexpr double kRollTol = 0.03;
+  const physics::VehicleParams car = Sedan();
+  const auto r = Result(RunManeuver("steady-circle", car, {}));
+  const reference::Roll roll = reference::RollOf(car);
+  EXPECT_NEAR(r["roll_gradient_deg_per_g"].get<double>() / (roll.roll_rad_per_g * kDegPerRad), 1.0,
+              kRollTol);
+  EXPECT_NEAR(r["front_load_transfer_n_per_g"].get<double>() / roll.front_transfer_n_per_g, 1.0,
+              kRollTol)
+      << r["front_load_transfer_n_per_g"] << " vs " << roll.front_transfer_n_per_g << " N/g";
+  EXPECT_NEAR(r["rear_load_transfer_n_per_g"].get<double>() / roll.rear_transfer_n_per_g, 1.0,
+              kRollTol)
+      << r["rear_load_transfer_n_per_g"] << " vs " << roll.rear_transfer_n_per_g << " N/g";
+}
+
+// The step-steer figures of the linear single-track model (cornering stiffness at the static
+// loads, compliance steer, tyre relaxation sigma / v) given the maneuver's own input: the
+// steering wheel ramps at the actuator limit from 1 s to the reported angle.
+struct StepFigures {
+  double response_s, peak_s, overshoot_pct, steady_yaw_rate_dps;
+};
+StepFigures ReferenceStepSteer(const physics::VehicleParams& p, double v, double steer_wheel) {
+  constexpr double kStepTime = 1.0, kDuration = 6.0, kDt = 1e-4;  // s (maneuver.cpp's step)
+  const double rate = p.steering.rate_limit_dps / kDegPerRad;
+  const reference::SingleTrack car = reference::SingleTrackOf(p);
+  auto wheel = [&](double t) { return std::min(steer_wheel, std::max(0.0, t - kStepTime) * rate); };
+  const auto samples = reference::Simulate(
+      car, v, kDt, kDuration, [&](double t) { return wheel(t) / car.steer_ratio; },
+      [](const reference::Sample&) { return reference::Load{}; });
+  double r_ss = 0.0;
+  int n = 0;
+  for (const auto& s : samples) {
+    if (s.t >= kDuration - 1.0) {
+      r_ss += s.r;
+      ++n;
+    }
+  }
+  r_ss /= n;
+  const double t50 = kStepTime + 0.5 * steer_wheel / rate;
+  double t90 = std::nan(""), t_peak = 0.0, r_peak = 0.0;
+  for (const auto& s : samples) {
+    if (std::isnan(t90) && s.t > t50 && s.r >= 0.9 * r_ss)
+      t90 = s.t;
+    if (s.r > r_peak) {
+      r_peak = s.r;
+      t_peak = s.t;
+    }
+  }
+  return {t90 - t50, t_peak - t50, 100.0 * (r_peak / r_ss - 1.0), r_ss * kDegPerRad};
+}
+
+// Reference (above): response 0.159 s, peak 0.310 s, overshoot 9.7 %, 10.97 deg/s. Measured
+// 0.147 s (-7.4 %), 0.300 s (-3.5 %), 13.0 % (+3.3 points), 10.49 deg/s (-4.5 %: the load
+// transfer the linear model leaves out). Bounds: peak time 10 % (yaw inertia x2 makes it
+// 0.59 s), response time 15 %, overshoot 5 points, steady yaw rate 10 % (the linear gain
+// v / (L + K v^2); half the front cornering stiffness takes 40 % off it).
+TEST(Maneuver, StepSteerMatchesTheSingleTrackModel) {
+  constexpr double kPeakTol = 0.10, kResponseTol = 0.15, kOvershootPoints = 5.0, kGainTol = 0.10;
+  const physics::VehicleParams car = Sedan();
+  const auto r = Result(RunManeuver("step-steer", car, {}));
+  const StepFigures ref = ReferenceStepSteer(car, r["speed_mps"].get<double>(),
+                                             r["steer_wheel_deg"].get<double>() / kDegPerRad);
+  EXPECT_NEAR(r["peak_response_time_s"].get<double>() / ref.peak_s, 1.0, kPeakTol)
+      << r["peak_response_time_s"] << " vs " << ref.peak_s << " s";
+  EXPECT_NEAR(r["response_time_s"].get<double>() / ref.response_s, 1.0, kResponseTol)
+      << r["response_time_s"] << " vs " << ref.response_s << " s";
+  EXPECT_NEAR(r["overshoot_pct"].get<double>(), ref.overshoot_pct, kOvershootPoints);
+  EXPECT_NEAR(r["steady_yaw_rate_dps"].get<double>() / ref.steady_yaw_rate_dps, 1.0, kGainTol)
+      << r["steady_yaw_rate_dps"] << " vs " << ref.steady_yaw_rate_dps << " deg/s";
 }
 
 TEST(Maneuver, ActuatorSlopeIsTheLimit) {
@@ -81,11 +160,62 @@ TEST(Maneuver, ActuatorSlopeIsTheLimit) {
   EXPECT_DOUBLE_EQ(r["final_deg"].get<double>(), 180.0);
 }
 
-TEST(Maneuver, GustPushesAndYawsTheCarDownwind) {
-  const auto r = Result(RunManeuver("gust", Sedan(), {}));
+// Drift and peak yaw rate of the single-track model (tyres linear at the static loads, with
+// compliance and relaxation) forced by the aero table's side force and yaw moment at each axle
+// station, split F / 2 +- M / L between the axles as docs/design.md section 4.6 states, along the
+// Chinese-hat profile the car drives through at constant speed. Left out: drag (the speed is
+// held), the aero roll moment and the load transfer it causes.
+struct GustFigures {
+  double drift_m, peak_yaw_rate_dps;
+};
+GustFigures ReferenceGust(const physics::VehicleParams& p, const ManeuverSettings& m) {
+  constexpr double kCenter = 700.0, kDt = 1e-4;  // m: maneuver.cpp's gust centre; s
+  const double v = m.gust_speed_kmh * units::kMpsPerKmh;
+  const double t_center = kCenter / v;
+  const reference::SingleTrack car = reference::SingleTrackOf(p);
+  const double l = p.wheelbase();
+  auto load = [&](const reference::Sample& s) {
+    reference::Load axle[2];
+    for (int i = 0; i < 2; ++i) {
+      const double x = i == 0 ? car.a : -car.b;  // axle station from the CG, m
+      const double u = m.gust_peak_mps *
+                       std::exp(-std::abs(s.x + x * std::cos(s.yaw) - kCenter) / m.gust_length_m);
+      // wind (0, -u) in the world, in the body frame; less the station's own velocity
+      const double wind_x = -u * std::sin(s.yaw), wind_y = -u * std::cos(s.yaw);
+      axle[i] = reference::TableSideLoads(p.aero, wind_x - v, wind_y - (s.vy + s.r * x));
+    }
+    const double front = 0.5 * axle[0].fy + axle[0].mz / l;
+    const double rear = 0.5 * axle[1].fy - axle[1].mz / l;
+    // about the CG: the axle loads act at the axles
+    return reference::Load{front + rear, car.a * front - car.b * rear};
+  };
+  const auto samples = reference::Simulate(
+      car, v, kDt, t_center + 3.0, [](double) { return 0.0; }, load);
+  GustFigures out{0.0, 0.0};
+  for (const auto& s : samples) {
+    if (std::abs(s.r) > std::abs(out.peak_yaw_rate_dps))
+      out.peak_yaw_rate_dps = s.r;
+    if (s.t <= t_center + 1.0)
+      out.drift_m = s.y;
+  }
+  out.peak_yaw_rate_dps *= kDegPerRad;
+  return out;
+}
+
+// Reference (above): -3.62 m 1 s after the centre, -2.41 deg/s. Measured -3.53 m (-2.6 %),
+// -2.39 deg/s (-0.6 %); bound 10 % (the issue asks for 20 %). In the reference a quarter of the
+// side force gives -2.6 m, three times -6.2 m.
+TEST(Maneuver, GustDriftAndYawRateMatchTheAeroTable) {
+  constexpr double kGustTol = 0.10;
+  const physics::VehicleParams car = Sedan();
+  const ManeuverSettings settings;
+  const auto r = Result(RunManeuver("gust", car, settings));
+  const GustFigures ref = ReferenceGust(car, settings);
   EXPECT_TRUE(r["downwind"].get<bool>());
-  EXPECT_LT(r["drift_1s_after_centre_m"].get<double>(), -0.5);
-  EXPECT_LT(r["peak_yaw_rate_dps"].get<double>(), -0.5);
+  EXPECT_NEAR(r["drift_1s_after_centre_m"].get<double>() / ref.drift_m, 1.0, kGustTol)
+      << r["drift_1s_after_centre_m"] << " vs " << ref.drift_m << " m";
+  EXPECT_NEAR(r["peak_yaw_rate_dps"].get<double>() / ref.peak_yaw_rate_dps, 1.0, kGustTol)
+      << r["peak_yaw_rate_dps"] << " vs " << ref.peak_yaw_rate_dps << " deg/s";
 }
 
 TEST(Maneuver, HoldsOnATenPercentSlope) {
