@@ -60,31 +60,46 @@ TEST(Maneuver, BrakingDistancePerMu) {
   }
 }
 
-// Understeer: the linear single-track prediction from the car's own parameters,
-// K = m_f / Cf - m_r / Cr + c m_f with the tyre's B C D at the static wheel loads and the front
-// compliance steer c (the model has no roll steer). Measured 2.49 deg/g against 2.16 deg/g
-// (+15 %: the load transfer on a load-sensitive tyre, which the linear model leaves out, adds
-// ~0.13 deg/g); the issue's +-20 %. Half the front cornering stiffness reads ~5.5 deg/g.
-TEST(Maneuver, SteadyCircleUndersteerIsTheLinearPrediction) {
-  constexpr double kUndersteerTol = 0.20;
-  const physics::VehicleParams car = Sedan();
+// Understeer against the model's own prediction from its parameters: the linear single track,
+// K = m_f / Cf - m_r / Cr + c m_f, with the tyre's B C D at the static wheel loads and the front
+// compliance steer c (the model has no roll steer), corrected for the lateral load transfer of
+// the roll-stiffness split on the load-sensitive tyre (fitted over the maneuver's 0.1-0.4 g).
+// Sedan: 2.16 deg/g linear, 2.27 with the transfer, measured 2.49 (1.15 / 1.10 of them);
+// compact: 1.40 / 1.47, measured 1.68 (1.20 / 1.14). Bounds: the issue's +-20 %, of the linear
+// prediction for the sedan and of the corrected one for both cars (the compact sits at the edge
+// of the linear one). Half the front cornering stiffness reads ~5.5 deg/g.
+// returns the measured gradient, deg/g
+double ExpectUndersteerIsThePrediction(const physics::VehicleParams& car) {
+  SCOPED_TRACE(car.name);
+  constexpr double kCorrectedTol = 0.20;
   const auto r = Result(RunManeuver("steady-circle", car, {}));
-  const double predicted =
-      reference::UndersteerGradient(reference::SingleTrackOf(car)) * kGravity * kDegPerRad;
-  EXPECT_NEAR(r["understeer_gradient_deg_per_g"].get<double>() / predicted, 1.0, kUndersteerTol)
-      << r["understeer_gradient_deg_per_g"] << " vs " << predicted << " deg/g";
+  const double measured = r["understeer_gradient_deg_per_g"].get<double>();
+  const double corrected =
+      reference::UndersteerGradientWithLoadTransfer(car, 0.1, 0.4) * kGravity * kDegPerRad;
+  EXPECT_NEAR(measured / corrected, 1.0, kCorrectedTol)
+      << measured << " vs " << corrected << " deg/g";
   // the issue's band for the limit: 0.8-1.0 mu g (measured 0.98)
   EXPECT_GE(r["max_ay_over_mu_g"].get<double>(), 0.8);
   EXPECT_LE(r["max_ay_over_mu_g"].get<double>(), 1.0);
+  return measured;
+}
+
+TEST(Maneuver, SteadyCircleUndersteerIsTheLinearPrediction) {
+  constexpr double kLinearTol = 0.20;
+  const physics::VehicleParams car = Sedan();
+  const double measured = ExpectUndersteerIsThePrediction(car);
+  const double linear =
+      reference::UndersteerGradient(reference::SingleTrackOf(car)) * kGravity * kDegPerRad;
+  EXPECT_NEAR(measured / linear, 1.0, kLinearTol) << measured << " vs " << linear << " deg/g";
 }
 
 // Roll and lateral load transfer per axle against the roll-stiffness split (vehicle_reference.h:
 // springs plus bar in series with the tyres per axle, roll centre at the ground, the body swinging
 // about its wheel centres): 5.00 deg/g, 3531 / 2526 N/g front / rear. Measured 4.98 deg/g and
 // 3544 / 2538 N/g (-0.5 %, +0.4 %, +0.5 %); bound 3 %. Swapped bars take 26 % off the front.
-TEST(Maneuver, SteadyCircleLoadTransferFollowsTheRollStiffness) {
+void ExpectLoadTransferFollowsTheRollStiffness(const physics::VehicleParams& car) {
+  SCOPED_TRACE(car.name);
   constexpr double kRollTol = 0.03;
-  const physics::VehicleParams car = Sedan();
   const auto r = Result(RunManeuver("steady-circle", car, {}));
   const reference::Roll roll = reference::RollOf(car);
   EXPECT_NEAR(r["roll_gradient_deg_per_g"].get<double>() / (roll.roll_rad_per_g * kDegPerRad), 1.0,
@@ -95,6 +110,10 @@ TEST(Maneuver, SteadyCircleLoadTransferFollowsTheRollStiffness) {
   EXPECT_NEAR(r["rear_load_transfer_n_per_g"].get<double>() / roll.rear_transfer_n_per_g, 1.0,
               kRollTol)
       << r["rear_load_transfer_n_per_g"] << " vs " << roll.rear_transfer_n_per_g << " N/g";
+}
+
+TEST(Maneuver, SteadyCircleLoadTransferFollowsTheRollStiffness) {
+  ExpectLoadTransferFollowsTheRollStiffness(Sedan());
 }
 
 // The step-steer figures of the linear single-track model (cornering stiffness at the static
@@ -138,9 +157,9 @@ StepFigures ReferenceStepSteer(const physics::VehicleParams& p, double v, double
 // transfer the linear model leaves out). Bounds: peak time 10 % (yaw inertia x2 makes it
 // 0.59 s), response time 15 %, overshoot 5 points, steady yaw rate 10 % (the linear gain
 // v / (L + K v^2); half the front cornering stiffness takes 40 % off it).
-TEST(Maneuver, StepSteerMatchesTheSingleTrackModel) {
+void ExpectStepSteerMatchesTheSingleTrackModel(const physics::VehicleParams& car) {
+  SCOPED_TRACE(car.name);
   constexpr double kPeakTol = 0.10, kResponseTol = 0.15, kOvershootPoints = 5.0, kGainTol = 0.10;
-  const physics::VehicleParams car = Sedan();
   const auto r = Result(RunManeuver("step-steer", car, {}));
   const StepFigures ref = ReferenceStepSteer(car, r["speed_mps"].get<double>(),
                                              r["steer_wheel_deg"].get<double>() / kDegPerRad);
@@ -151,6 +170,10 @@ TEST(Maneuver, StepSteerMatchesTheSingleTrackModel) {
   EXPECT_NEAR(r["overshoot_pct"].get<double>(), ref.overshoot_pct, kOvershootPoints);
   EXPECT_NEAR(r["steady_yaw_rate_dps"].get<double>() / ref.steady_yaw_rate_dps, 1.0, kGainTol)
       << r["steady_yaw_rate_dps"] << " vs " << ref.steady_yaw_rate_dps << " deg/s";
+}
+
+TEST(Maneuver, StepSteerMatchesTheSingleTrackModel) {
+  ExpectStepSteerMatchesTheSingleTrackModel(Sedan());
 }
 
 TEST(Maneuver, ActuatorSlopeIsTheLimit) {
@@ -205,9 +228,9 @@ GustFigures ReferenceGust(const physics::VehicleParams& p, const ManeuverSetting
 // Reference (above): -3.62 m 1 s after the centre, -2.41 deg/s. Measured -3.53 m (-2.6 %),
 // -2.39 deg/s (-0.6 %); bound 10 % (the issue asks for 20 %). In the reference a quarter of the
 // side force gives -2.6 m, three times -6.2 m.
-TEST(Maneuver, GustDriftAndYawRateMatchTheAeroTable) {
+void ExpectGustMatchesTheAeroTable(const physics::VehicleParams& car) {
+  SCOPED_TRACE(car.name);
   constexpr double kGustTol = 0.10;
-  const physics::VehicleParams car = Sedan();
   const ManeuverSettings settings;
   const auto r = Result(RunManeuver("gust", car, settings));
   const GustFigures ref = ReferenceGust(car, settings);
@@ -216,6 +239,10 @@ TEST(Maneuver, GustDriftAndYawRateMatchTheAeroTable) {
       << r["drift_1s_after_centre_m"] << " vs " << ref.drift_m << " m";
   EXPECT_NEAR(r["peak_yaw_rate_dps"].get<double>() / ref.peak_yaw_rate_dps, 1.0, kGustTol)
       << r["peak_yaw_rate_dps"] << " vs " << ref.peak_yaw_rate_dps << " deg/s";
+}
+
+TEST(Maneuver, GustDriftAndYawRateMatchTheAeroTable) {
+  ExpectGustMatchesTheAeroTable(Sedan());
 }
 
 TEST(Maneuver, HoldsOnATenPercentSlope) {
@@ -238,8 +265,8 @@ TEST(Maneuver, OneAndTwoKilohertzAgree) {
   }
   const auto circle1 = Result(RunManeuver("steady-circle", car, {}));
   const auto circle2 = Result(RunManeuver("steady-circle", car, fine));
-  for (const char* key :
-       {"understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_ay_mps2"}) {
+  for (const char* key : {"understeer_gradient_deg_per_g", "roll_gradient_deg_per_g", "max_ay_mps2",
+                          "front_load_transfer_n_per_g", "rear_load_transfer_n_per_g"}) {
     EXPECT_TRUE(near(circle1[key], circle2[key]))
         << key << ": " << circle1[key] << " vs " << circle2[key];
   }
@@ -264,6 +291,21 @@ TEST(Maneuver, TheSecondVehicleRunsEveryManeuver) {
     EXPECT_GT(out.timeseries_csv.size(), 1000u) << name;
   }
   EXPECT_LT(Result(RunManeuver("static", compact, {}))["max_load_error_pct"].get<double>(), 1.0);
+}
+
+// The same references and bounds hold for a car of other mass, inertia, axle split, tyre,
+// suspension and aero (assets/vehicles/compact.toml): they follow the parameters, not the sedan.
+// Measured against the references: understeer 1.14, roll 0.993, load transfer 1.003 / 1.008;
+// step steer peak 0.93, response 0.90, overshoot +3.6 points, yaw rate 0.93; gust 0.97 / 0.99.
+TEST(Maneuver, TheDerivedBoundsHoldForTheSecondVehicle) {
+  const physics::VehicleParams compact = VehicleParamsFrom(
+      ResolveWithVehicle(BuildSchema(), std::nullopt,
+                         {"vehicle.file=" + (AssetDir() / "vehicles/compact.toml").string()}));
+  ASSERT_EQ(compact.name, "compact");
+  ExpectUndersteerIsThePrediction(compact);
+  ExpectLoadTransferFollowsTheRollStiffness(compact);
+  ExpectStepSteerMatchesTheSingleTrackModel(compact);
+  ExpectGustMatchesTheAeroTable(compact);
 }
 
 TEST(Maneuver, UnknownNameIsAnError) {

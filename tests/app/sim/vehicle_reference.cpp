@@ -75,6 +75,32 @@ double UndersteerGradient(const SingleTrack& car) {
   return car.front_mass / car.cf - car.rear_mass / car.cr + car.compliance * car.front_mass;
 }
 
+double UndersteerGradientWithLoadTransfer(const physics::VehicleParams& p, double low_g,
+                                          double high_g) {
+  constexpr int kPoints = 301;
+  const SingleTrack car = SingleTrackOf(p);
+  const Roll roll = RollOf(p);
+  const double fz_front = 0.5 * p.front_axle_mass_kg * kGravity;
+  const double fz_rear = 0.5 * p.rear_axle_mass_kg * kGravity;
+  auto axle = [&](double fz, double transfer) {
+    return TyreCorneringStiffness(p.tyre, fz + transfer) +
+           TyreCorneringStiffness(p.tyre, fz - transfer);
+  };
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (int i = 0; i < kPoints; ++i) {
+    const double g = low_g + (high_g - low_g) * i / (kPoints - 1);
+    const double ay = g * kGravity;
+    const double alpha_f = car.front_mass * ay / axle(fz_front, roll.front_transfer_n_per_g * g);
+    const double alpha_r = car.rear_mass * ay / axle(fz_rear, roll.rear_transfer_n_per_g * g);
+    const double steer = alpha_f - alpha_r + car.compliance * car.front_mass * ay;
+    sx += ay;
+    sy += steer;
+    sxx += ay * ay;
+    sxy += ay * steer;
+  }
+  return (kPoints * sxy - sx * sy) / (kPoints * sxx - sx * sx);
+}
+
 std::vector<Sample> Simulate(const SingleTrack& car, double v, double dt, double t_end,
                              const std::function<double(double)>& steer,
                              const std::function<Load(const Sample&)>& load) {

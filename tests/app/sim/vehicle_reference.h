@@ -40,6 +40,13 @@ SingleTrack SingleTrackOf(const physics::VehicleParams& params);
 // K = m_f / Cf - m_r / Cr + c m_f (compliance steer c m_f ay takes road-wheel angle away).
 double UndersteerGradient(const SingleTrack& car);
 
+// The same gradient with the lateral load transfer of RollOf (below) on each axle: the two tyres
+// of an axle at Fz +- dFz have less cornering stiffness together than at Fz (Ky is concave in Fz),
+// so each axle's slip angle is m_i a_y / (Ky(Fz + dFz) + Ky(Fz - dFz)); the slope of the steer
+// angle over a_y is fitted by least squares over [low_g, high_g], as the maneuver fits it.
+double UndersteerGradientWithLoadTransfer(const physics::VehicleParams& params, double low_g,
+                                          double high_g);
+
 // One state of the single-track model at constant forward speed.
 struct Sample {
   double t = 0.0;    // s
