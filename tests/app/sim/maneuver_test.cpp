@@ -67,7 +67,7 @@ TEST(Maneuver, BrakingDistancePerMu) {
 // Sedan: 2.16 deg/g linear, 2.27 with the transfer, measured 2.49 (1.15 / 1.10 of them);
 // compact: 1.40 / 1.47, measured 1.68 (1.20 / 1.14). Bounds: the issue's +-20 %, of the linear
 // prediction for the sedan and of the corrected one for both cars (the compact sits at the edge
-// of the linear one). Half the front cornering stiffness reads ~5.5 deg/g.
+// of the linear one). Half the front cornering stiffness reads 6.49 deg/g.
 // returns the measured gradient, deg/g
 double ExpectUndersteerIsThePrediction(const physics::VehicleParams& car) {
   SCOPED_TRACE(car.name);
