@@ -26,6 +26,10 @@ add_test(NAME tools.report_selftest
 add_test(NAME tools.report_inputs
          COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_inputs_test.py
                  ${CMAKE_SOURCE_DIR})
+# the findings' verdicts on a synthetic sweep built for each verdict (issue 21)
+add_test(NAME tools.report_findings
+         COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_findings_test.py
+                 ${CMAKE_SOURCE_DIR})
 
 # tools/: the dependency check catches an undeclared package; an installed tree runs on its own
 add_test(NAME tools.check_deps_selftest
