@@ -26,9 +26,13 @@ add_test(NAME tools.report_selftest
 add_test(NAME tools.report_inputs
          COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_inputs_test.py
                  ${CMAKE_SOURCE_DIR})
-# the findings' verdicts on a synthetic sweep built for each verdict (issue 21)
+# the findings' verdicts on a synthetic sweep built for each verdict, and the committed report's
+# verdicts recomputed from its sweep's fixture (issue 21)
 add_test(NAME tools.report_findings
          COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_findings_test.py
+                 ${CMAKE_SOURCE_DIR})
+add_test(NAME tools.report_paper_verdicts
+         COMMAND ${TELEOPSIM_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/report_paper_test.py
                  ${CMAKE_SOURCE_DIR})
 
 # tools/: the dependency check catches an undeclared package; an installed tree runs on its own
