@@ -7,7 +7,10 @@ teleopsim_add_test(control_test
   nmpc_problem_test.cpp
   nmpc_stubs_test.cpp
   nmpc_test.cpp
+  reference_pose_decider_test.cpp
   smith_predictor_test.cpp
+  speed_controller_test.cpp
+  srpt_controller_test.cpp
   LIBS teleopsim_control)
 if(TELEOPSIM_MUMPS_5_5)
   # the MUMPS stub's test calls MUMPS' C interface itself
