@@ -1,6 +1,6 @@
 // The region rules on a synthetic drive along the short track: a reset is counted wherever it
 // happens, the last region's thresholds are checked on arrival, and a car lost in the last region
-// has not finished (issue 16, defect 0).
+// has not finished (issue 16, defect 0); the heading-error threshold resets like the cte one.
 #include "app/sim/region_rules.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include "app/config/config_keys.h"
 #include "app/config/run_keys.h"
 #include "app/config/vehicle_keys.h"
+#include "physics/units.h"
 
 namespace teleopsim::app {
 namespace {
@@ -21,10 +22,11 @@ struct Drive {
   RegionRules rules{track, settings};
   double t = 0.0;
 
-  // one step at arc length s and lateral offset cte (heading error 0)
-  RegionRules::Verdict At(double s, double cte) {
+  // one step at arc length s, lateral offset cte and heading error (rad)
+  RegionRules::Verdict At(double s, double cte, double heading_error = 0.0) {
     t += kDt;
-    return rules.Check({.s = s, .lateral_m = cte, .heading_error = 0.0, .segment = 0}, t, 5.0, kDt);
+    return rules.Check({.s = s, .lateral_m = cte, .heading_error = heading_error, .segment = 0}, t,
+                       5.0, kDt);
   }
   // steps of 0.05 m from s0 to s1 at offset cte; the last verdict
   RegionRules::Verdict Along(double s0, double s1, double cte) {
@@ -78,6 +80,30 @@ TEST(RegionRules, TheLastRegionsThresholdIsCheckedOnArrival) {
   EXPECT_EQ(d.rules.resets(), 1);
   EXPECT_TRUE(d.rules.Regions()[2].reset);
   EXPECT_TRUE(d.rules.Lap().reset);
+}
+
+TEST(RegionRules, AHeadingErrorPastTheThresholdResetsTheRegion) {
+  // one step in B pointing 1 deg past reset.heading_deg (on the line): B ends in a reset when
+  // the car leaves it; 1 deg short of the threshold it does not, in B or in the last region C
+  for (const double margin_deg : {1.0, -1.0}) {
+    Drive d;
+    const double heading = (d.settings.reset_heading_deg + margin_deg) * units::kRadPerDeg;
+    d.Along(0.0, d.RegionStart(1) + 1.0, 0.0);
+    d.At(d.RegionStart(1) + 1.05, 0.0, -heading);  // either sign counts
+    const RegionRules::Verdict leave = d.Along(d.RegionStart(1) + 1.1, d.RegionStart(2) + 0.5, 0.0);
+    const bool past = margin_deg > 0.0;
+    EXPECT_EQ(leave.restart_s.has_value(), past) << margin_deg;
+    EXPECT_EQ(d.rules.resets(), past ? 1 : 0) << margin_deg;
+    EXPECT_EQ(d.rules.Regions()[1].reset, past) << margin_deg;
+    EXPECT_NEAR(d.rules.Regions()[1].max_heading_err_rad, heading, 1e-12) << margin_deg;
+    // the last region: its heading threshold is checked on arrival
+    d.Along(d.RegionStart(2) + 0.55, d.RegionStart(2) + 1.0, 0.0);
+    d.At(d.RegionStart(2) + 1.05, 0.0, heading);
+    const RegionRules::Verdict end = d.Along(d.RegionStart(2) + 1.1, d.track.length(), 0.0);
+    EXPECT_TRUE(end.finished) << margin_deg;
+    EXPECT_EQ(d.rules.Regions()[2].reset, past) << margin_deg;
+    EXPECT_EQ(d.rules.resets(), past ? 2 : 0) << margin_deg;
+  }
 }
 
 TEST(RegionRules, ACarLostInTheLastRegionIsCountedAndNotFinished) {
