@@ -6,6 +6,7 @@ teleopsim_add_test(app_test
   cli/run_command_test.cpp
   cli/sweep_resume_test.cpp
   cli/track_command_test.cpp
+  cli/tune_command_test.cpp
   config/config_output_test.cpp
   config/config_test.cpp
   config/config_value_test.cpp
