@@ -1,10 +1,12 @@
-// The closed loop of modes 1-6 on a short track: every mode finishes, runs are reproducible, the
-// seed changes the delays, and the reset rule fires exactly when it should.
+// The closed loop of the paper's modes on a short track: every mode finishes and tracks as
+// measured, runs are reproducible, the seed changes the delays, and the reset rule fires exactly
+// when it should.
 #include "app/sim/closed_loop.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iterator>
 #include <string>
 
 #include "app/config/config_keys.h"
@@ -35,20 +37,64 @@ struct Fixture {
   }
 };
 
-TEST(ClosedLoop, EveryPaperModeFinishesTheTrack) {
+// What every paper mode measures at 20 km/h, seed 1, on the short track (release build, this
+// model): the lap's RMS and largest cross-track error at the CG, and its mean speed.
+struct Measured {
+  const char* mode;
+  double rms_cte_m, max_cte_m, mean_speed_mps;
+};
+constexpr Measured kMeasured[] = {
+    {"nodelay-lookahead", 0.08737, 0.18280, 5.5294}, {"delay-lookahead", 0.02659, 0.04822, 5.5294},
+    {"smith-lookahead", 0.08042, 0.16513, 5.5294},   {"nodelay-stanley", 0.02441, 0.04991, 5.5294},
+    {"delay-stanley", 0.06155, 0.12642, 5.5294},     {"smith-stanley", 0.02769, 0.05082, 5.5294},
+    {"nodelay-srpt", 0.01211, 0.02707, 5.3205},      {"delay-srpt", 0.01213, 0.02720, 5.3035},
+};
+// The runs are deterministic; the band is for another compiler or build type. Over seeds 1-5
+// (other delay draws, an equally valid run) the delay modes' RMS and max spread by at most 3.5 %
+// of their value (delay-stanley's max, 0.1264-0.1308 m), so +-10 % is ~3x that spread, and it is
+// under a third of what each listed wrong model changes in at least one mode (measured): a
+// look-ahead gain x1.2 +48 % RMS (nodelay), +300 % (delay); a Stanley gain x1.2 -33 % RMS
+// (smith-stanley); SRPT without its disturbance estimate x3.5 (0.042 m).
+constexpr double kTrackingRelTol = 0.10;
+// Mean speed: seeds move it by < 0.01 %, the NMPC's own slowing in the curves (SRPT) is ~4 %.
+constexpr double kMeanSpeedRelTol = 0.02;
+// Modes 1-6 follow V_ref with the PI speed controller: the lap's mean speed is measured 0.026 m/s
+// under V_ref (the curves' tyre drag, the integral's lag); 1.5x that. Without the integral term
+// the drag is only balanced by kp times an error: 0.10 m/s under, measured.
+constexpr double kSpeedLagMeasured = 0.0262;  // m/s
+constexpr double kSpeedLagBound = 1.5 * kSpeedLagMeasured;
+
+TEST(ClosedLoop, EveryPaperModeFinishesAndTracksAsMeasured) {
   const Fixture f;
+  int checked = 0;
   for (const ModeInfo& m : Modes()) {
     if (m.human)
       continue;
+    const auto measured =
+        std::find_if(std::begin(kMeasured), std::end(kMeasured),
+                     [&](const Measured& e) { return e.mode == std::string(m.name); });
+    ASSERT_NE(measured, std::end(kMeasured)) << m.name << ": no measured values";
+    ++checked;
     const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(m.name, 20.0, 1), false);
     EXPECT_TRUE(r.finished) << m.name;
     EXPECT_EQ(r.resets, 0) << m.name;
-    EXPECT_LT(r.lap.max_cte_m, 1.5) << m.name;
-    EXPECT_NEAR(r.lap.mean_speed_mps, 20.0 / units::kKmhPerMps, 0.5) << m.name;
+    EXPECT_NEAR(r.lap.rms_cte_m, measured->rms_cte_m, kTrackingRelTol * measured->rms_cte_m)
+        << m.name;
+    EXPECT_NEAR(r.lap.max_cte_m, measured->max_cte_m, kTrackingRelTol * measured->max_cte_m)
+        << m.name;
+    EXPECT_NEAR(r.lap.mean_speed_mps, measured->mean_speed_mps,
+                kMeanSpeedRelTol * measured->mean_speed_mps)
+        << m.name;
+    if (m.driver != DriverKind::kReferencePose) {
+      const double lag = 20.0 / units::kKmhPerMps - r.lap.mean_speed_mps;
+      EXPECT_GT(lag, 0.0) << m.name;
+      EXPECT_LT(lag, kSpeedLagBound) << m.name << ": the speed loop's steady error";
+    }
     ASSERT_EQ(r.regions.size(), 3u);
     for (const RegionMetrics& region : r.regions)
       EXPECT_GT(region.time_s, 1.0) << m.name;
   }
+  EXPECT_EQ(checked, static_cast<int>(std::size(kMeasured)));
 }
 
 TEST(ClosedLoop, SameSeedIsBitIdenticalOtherSeedChangesTheDelays) {
@@ -220,12 +266,17 @@ GripRange CapacityRange(const std::vector<NmpcSolveRecord>& solves, double t0, d
 TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
   const Fixture f;
   const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));
-  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
+  // C's RMS measured at seed 1 (release build): nodelay 0.0551 m, delay 0.0545 m; seeds 1-3
+  // spread it by 0.6 %, and without the disturbance estimate it is 0.134 m (x2.4), so the band is
+  // kTrackingRelTol of the measured value, as on the short track
+  const std::pair<const char*, double> measured_c[] = {{"nodelay-srpt", 0.0551},
+                                                       {"delay-srpt", 0.0545}};
+  for (const auto& [mode, rms_c] : measured_c) {
     const RunResult r = RunClosedLoop(paper, f.vehicle, f.Settings(mode, 26, 1), false);
     EXPECT_TRUE(r.finished) << mode;
     EXPECT_EQ(r.nmpc.failed, 0) << mode;
     // the steer-rate limited double lane change: the NMPC slows down and stays close
-    EXPECT_LT(r.regions[2].rms_cte_m, 0.5) << mode;
+    EXPECT_NEAR(r.regions[2].rms_cte_m, rms_c, kTrackingRelTol * rms_c) << mode;
     EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / units::kKmhPerMps) << mode;
     // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
     // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
@@ -253,17 +304,6 @@ TEST(ClosedLoop, FramesCarryTheGripEstimateInSrptOnly) {
     RunClosedLoop(f.track, f.vehicle, s, false, hook);
     EXPECT_GT(frames, 10) << mode;
     EXPECT_EQ(with_grip, std::string(mode) == "delay-srpt" ? frames : 0) << mode;
-  }
-}
-
-TEST(ClosedLoop, EverySrptModeTracksTheShortTrackClosely) {
-  const Fixture f;
-  for (const char* mode : {"nodelay-srpt", "delay-srpt"}) {
-    const RunResult r = RunClosedLoop(f.track, f.vehicle, f.Settings(mode, 20, 1), false);
-    EXPECT_TRUE(r.finished) << mode;
-    EXPECT_LT(r.lap.rms_cte_m, 0.3) << mode;
-    EXPECT_GT(r.lap.mean_speed_mps, 0.8 * 20.0 / units::kKmhPerMps)
-        << mode << ": the NMPC must not crawl";
   }
 }
 
