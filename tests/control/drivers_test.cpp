@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <string>
 
 #include "control/gains_table.h"
 
@@ -59,9 +63,17 @@ TEST(GainsTable, InterpolatesAndHoldsOutside) {
   EXPECT_DOUBLE_EQ(t.At(30.0), 0.05);
 }
 
+// A fresh directory of this process (mkdtemp): two checkouts or builds running the test at once
+// never share it.
+std::filesystem::path ScratchDir() {
+  std::string pattern = (std::filesystem::path(testing::TempDir()) / "gains_XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr)
+    throw std::runtime_error("mkdtemp " + pattern);
+  return pattern;
+}
+
 TEST(GainsTable, RoundTripsAndRejectsBadFiles) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "gains";
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = ScratchDir();
   const GainsTable t("stanley", "k", {14, 26}, {1.5, 0.75});
   std::ofstream(dir / "ok.toml") << t.ToToml("test");
   const GainsTable back = GainsTable::Load(dir / "ok.toml");
@@ -83,6 +95,7 @@ TEST(GainsTable, RoundTripsAndRejectsBadFiles) {
       EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
     }
   }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
