@@ -1,5 +1,6 @@
 // The NMPC in closed loop on the kinematic model (circle, lane change, yaw wrapping,
-// reproducibility) and the converged probe the replay benchmark compares capped solves with.
+// reproducibility, a yaw disturbance cancelled by its offset) and the converged probe the replay
+// benchmark compares capped solves with.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,6 +93,46 @@ TEST(NmpcClosedLoop, SameInputsGiveBitIdenticalCommands) {
       EXPECT_EQ(a[i].path[k].yaw, b[i].path[k].yaw);
     }
   }
+}
+
+// The kinematic plant with a constant extra yaw rate d_r (what a steady crosswind or compliance
+// does to the car) on a straight; `told`: the NMPC is given d_r as its yaw-rate offset, as the
+// disturbance estimator would. The largest |cte| over the last `settled_steps` solves.
+double SteadyCteUnderYawDisturbance(double d_r, bool told, int steps, int settled_steps) {
+  const ReferencePath path([](double) { return 0.0; }, 150.0, {0.0, 0.0, 0.0});
+  const KinematicModelParams plant;
+  Nmpc nmpc{NmpcParams{}};
+  KinematicState state{{0.0, 0.0, 0.0}, kSpeed, 0.0};
+  std::size_t hint = 0;
+  double worst = 0.0;
+  for (int step = 0; step < steps; ++step) {
+    hint = path.Closest(state.X_WV, hint);
+    if (step >= steps - settled_steps)
+      worst = std::max(worst, std::abs(path.CrossTrack(state.X_WV, hint)));
+    NmpcMeasurement m{state.X_WV, state.speed, state.road_wheel};
+    m.yaw_rate_offset = told ? d_r : 0.0;
+    const NmpcOutput out = nmpc.Solve(m, {path.Reference(hint, kSpeed * kLookahead), kSpeed});
+    const double target = state.speed + out.accel_cmd / plant.speed_gain;
+    for (int i = 0; i < 20; ++i) {
+      StepKinematic(plant, out.road_wheel_cmd, target, kDt / 20.0, &state);
+      state.X_WV.yaw += d_r * kDt / 20.0;
+    }
+  }
+  EXPECT_EQ(nmpc.stats().failed, 0);
+  return worst;
+}
+
+TEST(NmpcClosedLoop, TheYawRateOffsetCancelsAYawDisturbance) {
+  // 0.05 rad/s (a 0.007 1/m curvature at 26 km/h) for 6 s, the last 2 s settled. Told, the
+  // NMPC's model is the plant's: measured 0.15 mm, the one-iteration cap's residual; 3x that.
+  // Not told, it re-plans from the measured pose every 20 ms and rides 94 mm off the line
+  // (linear in d_r: 37 mm at 0.02 rad/s); at least half that, or the case tests nothing.
+  constexpr double kYawDisturbance = 0.05;                            // rad/s
+  constexpr double kToldMeasured = 0.15e-3, kUntoldMeasured = 0.094;  // m
+  const double told = SteadyCteUnderYawDisturbance(kYawDisturbance, true, 300, 100);
+  const double untold = SteadyCteUnderYawDisturbance(kYawDisturbance, false, 300, 100);
+  EXPECT_LE(told, 3.0 * kToldMeasured);
+  EXPECT_GE(untold, 0.5 * kUntoldMeasured);
 }
 
 // --- The converged probe -------------------------------------------------------------------

@@ -32,10 +32,11 @@ constexpr double kBoundTol = 1e-9;
 constexpr double kStandstillTol = 0.05;  // m/s
 // Tracking: the kinematic plant with the NMPC's own model, references 1 s ahead on the path.
 // The circle is entered in its steady state, so the error is the one-iteration cap's residual
-// (measured 1.6 mm); in the lane change the terminal-pose cost cuts the S slightly (8 mm).
-// About 3x the measured values: a regression of the model, cost or warm start shows far above.
-constexpr double kCircleTrackingTol = 0.005;     // m
-constexpr double kLaneChangeTrackingTol = 0.02;  // m
+// (measured 0.86 mm; 3x); in the lane change the terminal-pose cost cuts the S (measured
+// 19.7 mm, with the tuned w_lat = w_yaw = 30; 1.5x: the run is deterministic, and a regression of
+// the model, cost or warm start shows far above).
+constexpr double kCircleTrackingTol = 0.0026;    // m
+constexpr double kLaneChangeTrackingTol = 0.03;  // m
 // Two wrappings of the same yaw differ by 2 pi in the last bits only.
 constexpr double kWrapTol = 1e-8;
 // The one-iteration plan's distance from the converged one on the settled circle: measured
