@@ -22,7 +22,8 @@ concept StampedMessage = requires(const Message& m) {
 // downlink (vehicle -> operator, StateFrame) or the uplink (operator -> vehicle, Command).
 // | rate   | Send: the sender's, 30 Hz on both links                                    |
 // |        | Receive: the receiver's, operator 30 Hz (downlink), vehicle 1 kHz (uplink) |
-// | input  | Send: a message and its send time, s; Receive: the current time, s         |
+// | input  | Send: a message and its send time, s (also decides outages);               |
+// |        | Receive: the current time, s                                               |
 // | state  | in-flight messages sorted by (arrival, send order), the current message,   |
 // |        | the DelayModel's RNG streams                                               |
 // | output | Receive: the arrived message with the newest stamp, nullptr before any;    |
@@ -35,12 +36,14 @@ class DelayChannel {
  public:
   explicit DelayChannel(DelayModel model) : model_(std::move(model)) {}
 
-  // The message arrives at t_send + delay unless it is lost. The delay is drawn even for a lost
-  // message so that enabling loss removes messages without shifting the delays of the others.
+  // The message arrives at t_send + delay unless it is lost, by the loss model or by an outage
+  // covering t_send. The delay and the loss are drawn even for a lost message so that enabling
+  // loss or outages removes messages without shifting the draws of the others.
   void Send(const Message& m, double t_send) {
     const double delay = model_.Sample();
     const std::uint64_t sequence = next_sequence_++;
-    if (model_.Drop()) {
+    const bool dropped = model_.Drop();
+    if (dropped || model_.InOutage(t_send)) {
       return;
     }
     const double arrival = t_send + delay;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "physics/input_file.h"
 
@@ -36,6 +37,22 @@ void ValidateCommon(const DelayModelConfig& c) {
   }
   if (!(c.loss_probability >= 0.0 && c.loss_probability <= 1.0)) {
     Invalid("loss_probability must be in [0, 1], got " + std::to_string(c.loss_probability));
+  }
+  for (const auto& [name, p] :
+       {std::pair{"ge_p_good_to_bad", c.ge_p_good_to_bad},
+        std::pair{"ge_p_bad_to_good", c.ge_p_bad_to_good},
+        std::pair{"ge_loss_good", c.ge_loss_good}, std::pair{"ge_loss_bad", c.ge_loss_bad}}) {
+    if (!(p >= 0.0 && p <= 1.0)) {
+      Invalid(std::string(name) + " must be in [0, 1], got " + std::to_string(p));
+    }
+  }
+  for (const Outage& o : c.outages) {
+    if (!(o.start_s >= 0.0) || !std::isfinite(o.start_s)) {
+      Invalid("outage start_s must be finite and >= 0, got " + std::to_string(o.start_s));
+    }
+    if (!(o.duration_s > 0.0) || !std::isfinite(o.duration_s)) {
+      Invalid("outage duration_s must be finite and > 0, got " + std::to_string(o.duration_s));
+    }
   }
 }
 
@@ -193,8 +210,27 @@ double DelayModel::Sample() {
 }
 
 bool DelayModel::Drop() {
-  // always draw, so the loss stream's position does not depend on the probability
-  return OpenUnitUniform(loss_rng_()) < config_.loss_probability;
+  if (config_.loss_model == LossModel::kBernoulli) {
+    // always draw, so the loss stream's position does not depend on the probability
+    return OpenUnitUniform(loss_rng_()) < config_.loss_probability;
+  }
+  // Gilbert-Elliott: lose in the current state, then one transition; both always drawn
+  const bool lost =
+      OpenUnitUniform(loss_rng_()) < (ge_bad_ ? config_.ge_loss_bad : config_.ge_loss_good);
+  const double leave = ge_bad_ ? config_.ge_p_bad_to_good : config_.ge_p_good_to_bad;
+  if (OpenUnitUniform(loss_rng_()) < leave) {
+    ge_bad_ = !ge_bad_;
+  }
+  return lost;
+}
+
+bool DelayModel::InOutage(double t_send) const {
+  for (const Outage& o : config_.outages) {
+    if (t_send >= o.start_s && t_send < o.start_s + o.duration_s) {
+      return true;
+    }
+  }
+  return false;
 }
 
 double DelayModel::DrawGev() {

@@ -8,10 +8,20 @@
 namespace teleopsim::control {
 
 // One-way network transit delays (docs/design.md section 5, paper sections II-A and III):
-// constant, GEV (the paper's downlink) or replayed from a measured trace, with optional
-// independent loss.
+// constant, GEV (the paper's downlink) or replayed from a measured trace, with optional loss:
+// independent (Bernoulli), bursty (Gilbert-Elliott) and scripted outages.
 
 enum class DelayKind { kConstant, kGev, kTrace };
+
+// kBernoulli: each message lost with loss_probability. kGilbertElliott: a two-state Markov chain,
+// good and bad, with a loss probability in each state (Gilbert 1960, Elliott 1963).
+enum class LossModel { kBernoulli, kGilbertElliott };
+
+// Every message sent in [start_s, start_s + duration_s) is lost, whatever the loss model.
+struct Outage {
+  double start_s = 0.0;     // send time the outage begins, s, >= 0
+  double duration_s = 1.0;  // s, > 0
+};
 
 struct DelayModelConfig {
   DelayKind kind = DelayKind::kConstant;
@@ -23,7 +33,16 @@ struct DelayModelConfig {
   // kTrace: the delays, s, replayed in order; read once (LoadDelayTrace) by whoever builds the
   // config, so a model made twice (validation, then the run) never reads its file twice
   std::vector<double> trace;
-  double loss_probability = 0.0;  // each message independently dropped, [0, 1] (0 typ)
+  LossModel loss_model = LossModel::kBernoulli;
+  double loss_probability = 0.0;  // kBernoulli: each message independently dropped, [0, 1] (0 typ)
+  // kGilbertElliott, per sent message: the chance of leaving the state after it, [0, 1], and the
+  // chance of losing it in each state, [0, 1]. The chain starts good. Stationary loss rate
+  // (p_gb l_b + p_bg l_g) / (p_gb + p_bg); a bad spell lasts 1 / p_bg messages on average.
+  double ge_p_good_to_bad = 0.0;
+  double ge_p_bad_to_good = 1.0;
+  double ge_loss_good = 0.0;
+  double ge_loss_bad = 1.0;
+  std::vector<Outage> outages;  // any order, may overlap; by send time, see InOutage
   double scale = 1.0;  // multiplies every delay, truncation included, > 0 (1 typ; 0.5-2 in sweeps)
 
   static DelayModelConfig PaperDownlink();  // GEV(0.29, 0.200 s, 0.009 s) truncated at 0.300 s
@@ -48,11 +67,16 @@ double GevDensity(const DelayModelConfig& config, double x);
 std::vector<double> LoadDelayTrace(const std::filesystem::path& file);
 
 // Draws per-message delays and losses; holds no time of its own.
-// | rate   | per sent message, from the channel's Send (30 Hz on both links)   |
-// | input  | none                                                              |
-// | state  | delay RNG, loss RNG (mt19937_64 each), the trace and its position |
-// | output | Sample(): transit delay, s; Drop(): whether the message is lost   |
+// | rate   | per sent message, from the channel's Send (30 Hz on both links)          |
+// | input  | InOutage: the message's send time, s (the channel's; the model has none) |
+// | state  | delay RNG, loss RNG (mt19937_64 each), the trace and its position,       |
+// |        | the Gilbert-Elliott state (good/bad)                                     |
+// | output | Sample(): transit delay, s; Drop(): whether the loss model loses it;     |
+// |        | InOutage(t): whether a scripted outage covers send time t                |
 // Delays and losses use separate streams, so enabling loss leaves the delay sequence unchanged.
+// Drop() is called once per sent message: Bernoulli draws one uniform; Gilbert-Elliott draws two,
+// the loss in the current state, then the one transition of the chain for this message (so a
+// message sent during an outage still steps the chain).
 // Results depend only on the config and seed (mt19937_64's sequence is fixed by the standard;
 // std::log and std::pow come from the C library).
 class DelayModel {
@@ -62,6 +86,7 @@ class DelayModel {
 
   double Sample();
   bool Drop();
+  bool InOutage(double t_send) const;
 
   const DelayModelConfig& config() const { return config_; }
 
@@ -72,6 +97,7 @@ class DelayModel {
   std::mt19937_64 delay_rng_;
   std::mt19937_64 loss_rng_;
   std::size_t trace_next_ = 0;  // index of the next trace delay to replay
+  bool ge_bad_ = false;         // Gilbert-Elliott: in the bad state
 };
 
 }  // namespace teleopsim::control

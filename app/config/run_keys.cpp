@@ -25,6 +25,19 @@ const std::initializer_list<FloatKey<DelayModelConfig>> kDelayFloats = {
      "each message independently lost"},
     {"scale", &DelayModelConfig::scale, "", 0.0, 10.0, true, "multiplies every delay"},
 };
+// loss_model = gilbert-elliott: per sent message, one loss draw in the state, then one transition
+const std::initializer_list<FloatKey<DelayModelConfig>> kGilbertElliottFloats = {
+    {"ge_p_good_to_bad", &DelayModelConfig::ge_p_good_to_bad, "", 0.0, 1.0, false,
+     "Gilbert-Elliott: chance per message of going from good to bad"},
+    {"ge_p_bad_to_good", &DelayModelConfig::ge_p_bad_to_good, "", 0.0, 1.0, false,
+     "Gilbert-Elliott: chance per message of going from bad to good (mean bad spell 1/p)"},
+    {"ge_loss_good", &DelayModelConfig::ge_loss_good, "", 0.0, 1.0, false,
+     "Gilbert-Elliott: chance of losing a message in the good state"},
+    {"ge_loss_bad", &DelayModelConfig::ge_loss_bad, "", 0.0, 1.0, false,
+     "Gilbert-Elliott: chance of losing a message in the bad state"},
+};
+// an outage is a pair of elements at the same index of these two lists
+constexpr double kMaxOutageTimeS = 86400.0;
 
 using control::SpeedControllerParams;
 const std::initializer_list<FloatKey<SpeedControllerParams>> kSpeedFloats = {
@@ -169,6 +182,30 @@ void AddRunKeys(ConfigSchema& schema) {
                 .type = ConfigType::kPath,
                 .default_value = std::string(),
                 .help = "delay trace, one delay in s per line (kind = trace)"});
+    schema.Add({.name = std::string(link) + "loss_model",
+                .type = ConfigType::kEnum,
+                .default_value = std::string(defaults.loss_model == control::LossModel::kBernoulli
+                                                 ? "bernoulli"
+                                                 : "gilbert-elliott"),
+                .choices = {"bernoulli", "gilbert-elliott"},
+                .help = "bernoulli: loss_probability per message; gilbert-elliott: ge_* keys"});
+    AddFloatKeys(schema, link, defaults, kGilbertElliottFloats);
+    schema.Add({.name = std::string(link) + "outage_start_s",
+                .type = ConfigType::kFloatList,
+                .default_value = std::vector<double>{},
+                .unit = "s",
+                .min = 0.0,
+                .max = kMaxOutageTimeS,
+                .help = "scripted outages: send times they begin (any order, may overlap)"});
+    schema.Add({.name = std::string(link) + "outage_duration_s",
+                .type = ConfigType::kFloatList,
+                .default_value = std::vector<double>{},
+                .unit = "s",
+                .min = 0.0,
+                .max = kMaxOutageTimeS,
+                .min_exclusive = true,
+                .help = "their durations, one per outage_start_s: messages sent in [start, "
+                        "start + duration) are lost"});
   }
   schema.Add({.name = "driver.lookahead.gains_file",
               .type = ConfigType::kPath,
@@ -230,6 +267,21 @@ std::vector<double> ReadTrace(const Config& config, const std::string& link) {
   }
 }
 
+// The scripted outages of a link, from its two parallel lists.
+std::vector<control::Outage> ReadOutages(const Config& config, const std::string& link) {
+  const std::vector<double>& starts = config.GetFloatList(link + "outage_start_s");
+  const std::vector<double>& durations = config.GetFloatList(link + "outage_duration_s");
+  if (starts.size() != durations.size()) {
+    throw ConfigError("key '" + link + "outage_duration_s' must have one element per element of '" +
+                      link + "outage_start_s' (" + std::to_string(starts.size()) + "), got " +
+                      std::to_string(durations.size()));
+  }
+  std::vector<control::Outage> outages;
+  for (std::size_t i = 0; i < starts.size(); ++i)
+    outages.push_back({.start_s = starts[i], .duration_s = durations[i]});
+  return outages;
+}
+
 }  // namespace
 
 RunSettings RunSettingsFrom(const Config& config) {
@@ -249,6 +301,11 @@ RunSettings RunSettingsFrom(const Config& config) {
     ReadFloatKeys(config, link, out, kDelayFloats);
     if (out->kind == control::DelayKind::kTrace)
       out->trace = ReadTrace(config, link);
+    out->loss_model = config.GetString(std::string(link) + "loss_model") == "gilbert-elliott"
+                          ? control::LossModel::kGilbertElliott
+                          : control::LossModel::kBernoulli;
+    ReadFloatKeys(config, link, out, kGilbertElliottFloats);
+    out->outages = ReadOutages(config, link);
   }
   s.lookahead_gains = config.GetPath("driver.lookahead.gains_file");
   s.stanley_gains = config.GetPath("driver.stanley.gains_file");

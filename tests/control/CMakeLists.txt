@@ -1,4 +1,5 @@
 teleopsim_add_test(control_test
+  delay_loss_test.cpp
   delay_test.cpp
   drivers_test.cpp
   grip_test.cpp
