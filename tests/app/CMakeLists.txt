@@ -11,6 +11,7 @@ teleopsim_add_test(app_test
   config/config_test.cpp
   config/config_value_test.cpp
   config/data_dir_test.cpp
+  config/network_loss_keys_test.cpp
   config/vehicle_keys_test.cpp
   io/atomic_file_test.cpp
   io/run_csv_test.cpp
@@ -18,6 +19,7 @@ teleopsim_add_test(app_test
   sim/closed_loop_test.cpp
   sim/human_mode_test.cpp
   sim/maneuver_test.cpp
+  sim/outage_closed_loop_test.cpp
   sim/region_rules_test.cpp
   sim/vehicle_reference.cpp
   video/video_test.cpp
