@@ -166,10 +166,12 @@ TEST(ClosedLoop, AForcedDeviationTriggersExactlyOneReset) {
   EXPECT_FALSE(r.regions[1].reset);
   EXPECT_FALSE(r.regions[2].reset);
   EXPECT_TRUE(r.finished);
-  // after the reset B starts from its start on the centreline: a calm, normal region
-  EXPECT_LT(r.regions[1].max_cte_m, 1.0);
-  // and without the gust the same run has no reset at all
-  EXPECT_EQ(RunClosedLoop(f.track, f.vehicle, s, false).resets, 0);
+  // without the ice the same run has no reset at all
+  const RunResult dry = RunClosedLoop(f.track, f.vehicle, s, false);
+  EXPECT_EQ(dry.resets, 0);
+  // after the reset B starts from its start on the centreline: a region as calm as on the dry
+  // run (measured max 0.036 m after the reset, 0.048 m dry; bound 1.5x the dry run's)
+  EXPECT_LT(r.regions[1].max_cte_m, 1.5 * dry.regions[1].max_cte_m);
 }
 
 TEST(ClosedLoop, ACarThatSlidesWideInTheLastRegionIsReset) {
@@ -237,7 +239,9 @@ TEST(ClosedLoop, ACarThatStopsMakingProgressIsLostAndTheRunGoesOn) {
     EXPECT_TRUE(region.reset) << region.region;
   EXPECT_TRUE(r.lap.reset);
   EXPECT_FALSE(r.finished);
-  EXPECT_LT(r.lap.time_s, 2.5 * static_cast<double>(r.regions.size()));
+  // each region ends one stall time after its start: at 0.5 km/h the car gains 0.28 m in 2 s,
+  // short of the 0.5 m that counts as progress (measured 5.999 s for 3 regions)
+  EXPECT_NEAR(r.lap.time_s, s.stall_time_s * static_cast<double>(r.regions.size()), 0.01);
   // the same crawl without the rule only ends at max_time_s
   s.stall_time_s = 0.0;
   s.max_time_s = 30.0;
@@ -264,6 +268,7 @@ GripRange CapacityRange(const std::vector<NmpcSolveRecord>& solves, double t0, d
 }
 
 TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
+  constexpr double kMuG = 0.33;  // region G's friction in assets/tracks/paper.toml
   const Fixture f;
   const physics::Track paper = physics::Track::Load(f.config.GetPath("track.file"));
   // C's RMS measured at seed 1 (release build): nodelay 0.0551 m, delay 0.0545 m; seeds 1-3
@@ -279,13 +284,14 @@ TEST(ClosedLoop, SrptFinishesThePaperTrackAt26Kmh) {
     EXPECT_NEAR(r.regions[2].rms_cte_m, rms_c, kTrackingRelTol * rms_c) << mode;
     EXPECT_LT(r.regions[2].mean_speed_mps, 26.0 / units::kKmhPerMps) << mode;
     // the grip estimate (nmpc.csv): the dry R 15 m corner of A leaves it at the dry value, the
-    // mu 0.33 U-turn of G brings it near that road's ~3 m/s^2
+    // mu 0.33 U-turn of G (assets/tracks/paper.toml) brings it below that road's mu g = 3.24
+    // m/s^2 (measured 1.76-1.80 m/s^2; lower bound the measured less 15 %)
     const GripRange a = CapacityRange(r.nmpc_solves, 0.0, r.regions[0].time_s);
     EXPECT_EQ(a.min, a.max) << mode;
     const GripRange lap = CapacityRange(r.nmpc_solves, 0.0, 1e9);
     EXPECT_EQ(a.max, lap.max) << mode;
-    EXPECT_LT(lap.min, 3.5) << mode;
-    EXPECT_GT(lap.min, 1.5) << mode;
+    EXPECT_LT(lap.min, kMuG * units::kGravity) << mode;
+    EXPECT_GT(lap.min, 0.85 * 1.76) << mode;
   }
 }
 

@@ -63,7 +63,10 @@ TEST(HumanModes, AScriptedPersonDrivesEveryHumanModeAndTheInputIsLogged) {
     const RunResult r = run.Finish();
     EXPECT_TRUE(r.finished) << mode;
     EXPECT_EQ(r.resets, 0) << mode;
-    EXPECT_LT(r.lap.max_cte_m, 1.5) << mode;
+    // the scripted person is deterministic: within 10 % of the measured max (human-srpt 0.322 m,
+    // human-direct and human-smith 1.289 m)
+    const double measured_max_m = std::string(mode) == "human-srpt" ? 0.322 : 1.289;
+    EXPECT_NEAR(r.lap.max_cte_m, measured_max_m, 0.1 * measured_max_m) << mode;
     // one row per 30 Hz operator tick
     const RecordedHumanInput input =
         RecordedHumanInput::Parse(FormatHumanInput(r.human_input), mode);
