@@ -12,6 +12,7 @@
 #include "control/delay_channel.h"
 #include "control/delay_model.h"
 #include "control/messages.h"
+#include "tests/control/stamped_messages.h"
 
 namespace teleopsim::control {
 namespace {
@@ -169,17 +170,8 @@ TEST(Outage, CoversItsSendTimesHalfOpen) {
   EXPECT_FALSE(DelayModel(DelayModelConfig::PaperUplink(), 1).InOutage(1.0));
 }
 
-Command MakeCommand(double stamp) {
-  Command c;
-  c.stamp = stamp;
-  return c;
-}
-
-StateFrame MakeFrame(double stamp) {
-  StateFrame f;
-  f.stamp = stamp;
-  return f;
-}
+using test::MakeCommand;
+using test::MakeFrame;
 
 // Sends k / 30 s for k < 150 on both links (constant delays) and reports, per message, whether
 // it was delivered: the current message right after its arrival has its stamp.

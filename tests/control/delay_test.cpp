@@ -15,6 +15,7 @@
 #include "control/delay_channel.h"
 #include "control/delay_model.h"
 #include "control/messages.h"
+#include "tests/control/stamped_messages.h"
 #include "tests/temp_dir_test.h"
 
 namespace teleopsim::control {
@@ -63,18 +64,8 @@ DelayModelConfig Trace(const std::filesystem::path& file) {
   return config;
 }
 
-Command MakeCommand(double stamp, double road_wheel = 0.0) {
-  Command c;
-  c.stamp = stamp;
-  c.road_wheel = road_wheel;
-  return c;
-}
-
-StateFrame MakeFrame(double stamp) {
-  StateFrame f;
-  f.stamp = stamp;
-  return f;
-}
+using test::MakeCommand;
+using test::MakeFrame;
 
 // A fresh directory per test for trace files written on the fly.
 using TraceFileTest = testing_files::TempDirTest;
