@@ -1,8 +1,8 @@
 #pragma once
-// The scratch directory of this test process: made with mkdtemp, so two processes (two checkouts,
-// the release and asan suites, ctest -j) never share one; removed when the process exits.
+// Scratch directories of one process: made with mkdtemp under $TMPDIR (or /tmp), so two
+// processes (two checkouts, the release and asan suites, ctest -j, two fuzzers) never share one;
+// removed when the process exits normally.
 
-#include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <filesystem>
@@ -14,12 +14,15 @@ namespace teleopsim::testing_files {
 
 class ProcessScratch {
  public:
-  ProcessScratch() {
-    std::string name =
-        (std::filesystem::path(testing::TempDir()) / "teleopsim-test-XXXXXX").string();
-    if (mkdtemp(name.data()) == nullptr)
-      throw std::runtime_error("cannot make a scratch directory from " + name);
-    path_ = name;
+  // `prefix`: the directory's name before mkdtemp's six random characters
+  explicit ProcessScratch(const std::string& prefix) {
+    const char* tmp = std::getenv("TMPDIR");
+    std::string pattern = (tmp != nullptr && *tmp != '\0' ? std::string(tmp) : std::string("/tmp"));
+    pattern += "/" + prefix + "-XXXXXX";
+    // a harness failure, not an error of the code under test
+    if (mkdtemp(pattern.data()) == nullptr)
+      throw std::logic_error("cannot make a scratch directory from " + pattern);
+    path_ = pattern;
   }
   ~ProcessScratch() {
     std::error_code ignored;  // a test's leftovers must not fail the process at exit
@@ -34,8 +37,9 @@ class ProcessScratch {
   std::filesystem::path path_;
 };
 
+// The test process's scratch directory.
 inline const std::filesystem::path& ScratchDir() {
-  static const ProcessScratch scratch;
+  static const ProcessScratch scratch("teleopsim-test");
   return scratch.path();
 }
 
